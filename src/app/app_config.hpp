@@ -1,0 +1,24 @@
+#pragma once
+// The application's whole configuration: one options struct per module, each under its own
+// YAML section. The app only wires modules together; the options and their defaults (the
+// paper's values, § in the comments) live in the modules' headers.
+
+#include <vector>
+
+#include "meander/core/options.hpp"
+
+namespace meander::app {
+
+struct AppConfig {
+  // Add a module's options here and in Sections() below, e.g.
+  //   world::RendererOptions renderer;
+
+  // The sections in a fixed order: the order of `meander config --dump`.
+  std::vector<OptionSection> Sections() {
+    std::vector<OptionSection> s;
+    // s.push_back(MakeOptionSection("renderer", renderer));
+    return s;
+  }
+};
+
+}  // namespace meander::app

@@ -1,0 +1,10 @@
+#pragma once
+// One function per subcommand, each in its own command_<name>.cpp; main.cpp calls them all.
+
+#include <CLI/CLI.hpp>
+
+namespace meander::app {
+
+void RegisterConfigCommand(CLI::App& app);
+
+}  // namespace meander::app
