@@ -6,17 +6,18 @@
 #include <vector>
 
 #include "meander/core/options.hpp"
+#include "meander/core/robot_geometry.hpp"
 
 namespace meander::app {
 
 struct AppConfig {
-  // Add a module's options here and in Sections() below, e.g.
-  //   world::RendererOptions renderer;
+  // Add a module's options here and in Sections() below.
+  RobotGeometry robot;
 
   // The sections in a fixed order: the order of `meander config --dump`.
   std::vector<OptionSection> Sections() {
     std::vector<OptionSection> s;
-    // s.push_back(MakeOptionSection("renderer", renderer));
+    s.push_back(MakeOptionSection("robot", robot));
     return s;
   }
 };
