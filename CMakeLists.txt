@@ -50,6 +50,11 @@ add_library(meander::opencv ALIAS meander_opencv)
 # Warnings and sanitizers, set per target through one function.
 function(meander_set_compile_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12 reports std::string concatenation at -O3 as overlapping memcpy (GCC bug 105329,
+    # a false positive inside libstdc++), which -Werror would turn into a build failure.
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(MEANDER_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
