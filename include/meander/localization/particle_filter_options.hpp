@@ -1,0 +1,44 @@
+#pragma once
+// Options of the particle filter (paper §3, defaults = the paper's simulation values).
+
+namespace meander::localization {
+
+struct ParticleFilterOptions {
+  int num_particles = 100;          // M (§3)
+  double k_odo_first_lane = 0.001;  // [m] odometry noise gain on the first lane (§3.2, §8.2)
+  double k_odo = 0.006;             // [m] on all other lanes, turns and lane switches (§8.2)
+  double sigma_home = 0.1;          // [rad] home vector angle sigma, kappa_H = 1/sigma² (§3.3.2, §5.4)
+  double sigma_compass = 0.1;       // [rad] compass sigma, kappa_C = 1/sigma² (§3.3.1, §5.4)
+  double sigma_range = 0.01;        // [m] range reading sigma (§3.4)
+  double range_max = 1.0;           // [m] sensor maximum range: expected reading of a beam that misses the wall (§5.2)
+  // The caller (meander part) applies a range correction after every n-th prediction on the
+  // first lane (§3.4: "approximately every 10th prediction step").
+  int range_correction_interval = 10;
+  // Homing results arrive this many prediction steps after the capture (§3.6; paper: 2 on the
+  // robot, 0 in the §8.2 simulations). Used by the caller to schedule corrections; the filter
+  // itself accepts any capture step still in its history.
+  int delay_steps = 0;
+  // Prediction steps kept for the delayed correction scheme (§3.6): a correction may refer to a
+  // capture at most this many steps back.
+  int history_steps = 64;
+
+  double kappa_home() const { return 1.0 / (sigma_home * sigma_home); }
+  double kappa_compass() const { return 1.0 / (sigma_compass * sigma_compass); }
+
+  template <class V>
+  void Visit(V& v) {
+    v("num_particles", num_particles, 1, 100000, "particles in the cloud M (paper §3: 100)");
+    v("k_odo_first_lane", k_odo_first_lane, 0.0, 1.0, "odometry noise gain on the first lane [m] (§3.2, §8.2: 0.001)");
+    v("k_odo", k_odo, 0.0, 1.0, "odometry noise gain on other lanes, turns, switches [m] (§8.2: 0.006)");
+    v("sigma_home", sigma_home, 1e-3, 10.0, "home vector angle sigma [rad], kappa = 1/sigma^2 (§5.4: 0.1)");
+    v("sigma_compass", sigma_compass, 1e-3, 10.0, "compass sigma [rad], kappa = 1/sigma^2 (§5.4: 0.1)");
+    v("sigma_range", sigma_range, 1e-4, 1.0, "range reading sigma [m] (§3.4: 0.01)");
+    v("range_max", range_max, 0.05, 100.0, "range sensor maximum range [m] (§5.2: about 1)");
+    v("range_correction_interval", range_correction_interval, 1, 1000,
+      "range correction after every n-th prediction on the first lane (§3.4: 10)");
+    v("delay_steps", delay_steps, 0, 1000, "prediction steps between capture and homing result (§3.6: 0 in simulation, 2 on the robot)");
+    v("history_steps", history_steps, 1, 100000, "prediction steps kept for delayed corrections (§3.6)");
+  }
+};
+
+}  // namespace meander::localization
