@@ -1,0 +1,5 @@
+# Robot side: the particle filter (paper §3). Never links world/sim/eval.
+meander_add_module(localization
+  SOURCES particle_cloud.cpp odometry_model.cpp homing_correction.cpp range_correction.cpp
+          resampling.cpp particle_filter.cpp
+  PUBLIC_DEPS meander::core)

@@ -1,0 +1,206 @@
+#include "meander/localization/particle_filter.hpp"
+
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+#include <string>
+#include <variant>
+
+#include "meander/core/error.hpp"
+#include "meander/core/options.hpp"
+#include "meander/localization/odometry_model.hpp"
+#include "meander/localization/resampling.hpp"
+
+namespace meander::localization {
+namespace {
+
+// A correction as stored in the history, so that a replay after a later-arriving (delayed)
+// correction at an earlier step applies it again identically, including its resampling draw.
+struct StoredLandmark {
+  homing::HomingMeasurement measurement;
+  ParticleCloud landmark;
+  HomingCue cue;
+};
+struct HomingCorrection {
+  std::vector<StoredLandmark> landmarks;
+};
+struct RangeCorrection {
+  RangeScan scan;
+  WallLine wall;
+};
+struct Correction {
+  std::variant<HomingCorrection, RangeCorrection> data;
+  double u = 0.0;  // the low-variance resampling draw
+};
+
+struct StepRecord {
+  StepId id = 0;
+  double ds_left = 0.0, ds_right = 0.0, k_odo = 0.0;
+  std::vector<double> z;  // 2 M standard normal draws of this prediction (empty for step 0's base)
+  ParticleCloud predicted;  // after this step's prediction (for the base record: the start cloud)
+  std::vector<Correction> corrections;  // in the order they were applied
+  ParticleCloud corrected;  // predicted with all corrections applied
+};
+
+void ValidateOptions(const ParticleFilterOptions& options) {
+  ParticleFilterOptions copy = options;
+  for (const OptionField& f : CollectOptionFields(copy)) {
+    double v = 0.0;
+    if (auto* pi = std::get_if<int*>(&f.target)) v = **pi;
+    else if (auto* pd = std::get_if<double*>(&f.target)) v = **pd;
+    else continue;
+    if (!(v >= f.min && v <= f.max))
+      throw InputError("", "filter." + f.key,
+                       "value " + std::to_string(v) + " outside [" + std::to_string(f.min) + ", " +
+                           std::to_string(f.max) + "]");
+  }
+}
+
+}  // namespace
+
+struct ParticleFilter::Impl {
+  ParticleFilterOptions options;
+  double axle = 0.0;
+  Rng rng;
+  std::deque<StepRecord> history;  // consecutive ids; back() is the current step
+
+  Impl(const ParticleFilterOptions& o, double a, Rng r) : options(o), axle(a), rng(r) {}
+
+  void StartFrom(ParticleCloud cloud, StepId id) {
+    history.clear();
+    StepRecord base;
+    base.id = id;
+    base.predicted = std::move(cloud);
+    base.corrected = base.predicted;
+    history.push_back(std::move(base));
+  }
+
+  StepRecord* Find(StepId s) {
+    if (history.empty() || s < history.front().id || s > history.back().id) return nullptr;
+    return &history[static_cast<size_t>(s - history.front().id)];
+  }
+
+  void Apply(const Correction& c, ParticleCloud& cloud) const {
+    std::vector<double> lw(static_cast<size_t>(cloud.size()));
+    for (int i = 0; i < cloud.size(); ++i) lw[static_cast<size_t>(i)] = std::log(cloud[i].w);
+    if (const auto* h = std::get_if<HomingCorrection>(&c.data)) {
+      for (const StoredLandmark& l : h->landmarks) {
+        LandmarkMeasurement m{l.measurement, &l.landmark, l.cue};
+        AddHomingLogWeights(cloud, m, options.kappa_home(), options.kappa_compass(), lw);
+      }
+    } else {
+      const auto& r = std::get<RangeCorrection>(c.data);
+      AddRangeLogWeights(cloud, r.scan, r.wall, options.sigma_range, options.range_max, lw);
+    }
+    const std::vector<double> w = NormalizeLogWeights(lw);
+    cloud = LowVarianceResample(cloud, w, c.u);
+  }
+
+  // Adds `c` to the record of step `capture` and recomputes that step and all later ones.
+  void AddCorrection(Correction c, StepId capture) {
+    StepRecord* rec = Find(capture);
+    if (rec == nullptr)
+      throw std::out_of_range("ParticleFilter: capture step " + std::to_string(capture) +
+                              " not in history [" + std::to_string(history.front().id) + ", " +
+                              std::to_string(history.back().id) + "]");
+    c.u = rng.Uniform();
+    Apply(c, rec->corrected);
+    rec->corrections.push_back(std::move(c));
+    // Replay (§3.6): the later steps' predictions with their stored draws, and their own
+    // corrections, on top of the corrected cloud.
+    for (size_t k = static_cast<size_t>(capture - history.front().id) + 1; k < history.size(); ++k) {
+      StepRecord& prev = history[k - 1];
+      StepRecord& cur = history[k];
+      cur.predicted = prev.corrected;
+      PredictCloud(cur.predicted, cur.ds_left, cur.ds_right, cur.k_odo, axle, cur.z);
+      cur.corrected = cur.predicted;
+      for (const Correction& later : cur.corrections) Apply(later, cur.corrected);
+    }
+  }
+};
+
+ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const RobotGeometry& geometry,
+                               const Pose2& start, Rng rng) {
+  ValidateOptions(options);
+  if (!(geometry.axle() > 0.0))
+    throw InputError("", "robot.half_axle", "must be > 0 for the odometry model");
+  impl_ = std::make_unique<Impl>(options, geometry.axle(), rng);
+  impl_->StartFrom(ParticleCloud::AtPose(start, options.num_particles), 0);
+}
+
+ParticleFilter::~ParticleFilter() = default;
+ParticleFilter::ParticleFilter(ParticleFilter&&) noexcept = default;
+ParticleFilter& ParticleFilter::operator=(ParticleFilter&&) noexcept = default;
+
+StepId ParticleFilter::Predict(double ds_left, double ds_right, double k_odo) {
+  Impl& im = *impl_;
+  if (!(k_odo >= 0.0) || !std::isfinite(ds_left) || !std::isfinite(ds_right))
+    throw std::invalid_argument("ParticleFilter::Predict: k_odo must be >= 0, distances finite");
+  StepRecord rec;
+  rec.id = im.history.back().id + 1;
+  rec.ds_left = ds_left;
+  rec.ds_right = ds_right;
+  rec.k_odo = k_odo;
+  const size_t m = static_cast<size_t>(im.history.back().corrected.size());
+  rec.z.resize(2 * m);
+  for (double& z : rec.z) z = im.rng.Normal();
+  rec.predicted = im.history.back().corrected;
+  PredictCloud(rec.predicted, ds_left, ds_right, k_odo, im.axle, rec.z);
+  rec.corrected = rec.predicted;
+  im.history.push_back(std::move(rec));
+  while (im.history.size() > static_cast<size_t>(im.options.history_steps) + 1)
+    im.history.pop_front();
+  return im.history.back().id;
+}
+
+StepId ParticleFilter::step() const { return impl_->history.back().id; }
+
+bool ParticleFilter::InHistory(StepId capture) const { return impl_->Find(capture) != nullptr; }
+
+bool ParticleFilter::CorrectHoming(std::span<const LandmarkMeasurement> measurements,
+                                   StepId capture) {
+  HomingCorrection h;
+  for (const LandmarkMeasurement& m : measurements) {
+    if (!m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) continue;
+    h.landmarks.push_back({m.measurement, *m.landmark, m.cue});
+  }
+  if (h.landmarks.empty()) return false;
+  impl_->AddCorrection(Correction{std::move(h), 0.0}, capture);
+  return true;
+}
+
+bool ParticleFilter::CorrectRange(const RangeScan& scan, const WallLine& wall, StepId capture) {
+  bool any = false;
+  for (const RangeReading& r : scan.readings) any = any || r.hit;
+  if (!any) return false;
+  if (!(wall.direction.norm() > 0.0))
+    throw std::invalid_argument("ParticleFilter::CorrectRange: wall direction must be non-zero");
+  impl_->AddCorrection(Correction{RangeCorrection{scan, wall}, 0.0}, capture);
+  return true;
+}
+
+const ParticleCloud& ParticleFilter::cloud() const { return impl_->history.back().corrected; }
+
+const ParticleCloud& ParticleFilter::CloudAt(StepId s) const {
+  const StepRecord* rec = impl_->Find(s);
+  if (rec == nullptr)
+    throw std::out_of_range("ParticleFilter::CloudAt: step " + std::to_string(s) + " not in history");
+  return rec->corrected;
+}
+
+void ParticleFilter::Reset(const Pose2& pose) {
+  impl_->StartFrom(ParticleCloud::AtPose(pose, impl_->options.num_particles), step());
+}
+
+void ParticleFilter::SetCloud(ParticleCloud cloud) {
+  if (cloud.size() != impl_->options.num_particles)
+    throw std::invalid_argument("ParticleFilter::SetCloud: cloud size " +
+                                std::to_string(cloud.size()) + " != num_particles " +
+                                std::to_string(impl_->options.num_particles));
+  cloud.NormalizeWeights();
+  impl_->StartFrom(std::move(cloud), step());
+}
+
+const ParticleFilterOptions& ParticleFilter::options() const { return impl_->options; }
+
+}  // namespace meander::localization
