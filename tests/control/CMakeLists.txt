@@ -1,0 +1,2 @@
+file(GLOB MEANDER_CONTROL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+meander_add_test(control_tests SOURCES ${MEANDER_CONTROL_TESTS} LIBS meander::control)
