@@ -1,0 +1,2 @@
+file(GLOB MEANDER_EVAL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+meander_add_test(eval_tests SOURCES ${MEANDER_EVAL_TESTS} LIBS meander::eval)
