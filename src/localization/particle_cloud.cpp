@@ -49,7 +49,8 @@ Eigen::Matrix2d ParticleCloud::PositionCovariance() const {
 }
 
 double ParticleCloud::EllipseArea() const {
-  const double det = PositionCovariance().determinant();
+  const Eigen::Matrix2d c = PositionCovariance();
+  const double det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
   return det > 0.0 ? kPi * std::sqrt(det) : 0.0;
 }
 

@@ -1,0 +1,2 @@
+file(GLOB MEANDER_LOCALIZATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+meander_add_test(localization_tests SOURCES ${MEANDER_LOCALIZATION_TESTS} LIBS meander::localization)
