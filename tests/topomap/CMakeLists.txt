@@ -1,0 +1,2 @@
+file(GLOB MEANDER_TOPOMAP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+meander_add_test(topomap_tests SOURCES ${MEANDER_TOPOMAP_TESTS} LIBS meander::topomap)
