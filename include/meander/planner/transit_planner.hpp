@@ -1,0 +1,85 @@
+#pragma once
+// Transit paths between meander parts and home to the dock (paper §10.1: "a shortest path is
+// planned from the current location to the starting point of the first lane"), planned with OMPL
+// on the robot's belief map. STYLE.md's OMPL split: the space (R², the belief grid's extent), what
+// is valid (FootprintChecker: the inflated body over known-free cells), how to search
+// (RRT-Connect), when to stop (an injected predicate plus an iteration budget) and how it ended
+// (TransitStatus — an approximate path is never a solution).
+//
+// Determinism: OMPL's process-wide RNG::setSeed is NOT used (it can be set only once per process
+// and silently fails afterwards). Instead every random source of the query is seeded locally from
+// the seed passed to Plan(): our own state sampler draws from meander::Rng, and the planner's and
+// the path simplifier's OMPL RNG instances get RNG::setLocalSeed(). Nearest-neighbour search is
+// linear (GNAT picks its pivots with an unseeded RNG). The termination predicate counts planner
+// iterations, so the same seed and belief give the same path on every machine and every load.
+//
+// Start and goal may sit closer to obstacles than the transit margin allows (a lane ends 0.3 m
+// before a wall, §4.1): then the planner connects them by a straight segment, valid with the
+// smaller end margin, to the nearest point that has the full margin, and plans between those.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <vector>
+
+#include "meander/planner/footprint_checker.hpp"
+
+namespace meander::planner {
+
+struct TransitPlannerOptions {
+  double margin = 0.04;          // [m] inflation of the body for transit (beyond its radius)
+  double end_margin = 0.0;       // [m] inflation allowed on the straight end segments
+  double end_search_radius = 0.4;  // [m] how far to look for a full-margin point near start/goal
+  int max_iterations = 20000;    // planner iterations (budget; deterministic, unlike a time limit)
+  double range = 0.5;            // [m] RRT-Connect's extension step
+  bool simplify = true;          // shortcut and reduce vertices (OMPL PathSimplifier)
+
+  template <class V>
+  void Visit(V& v) {
+    v("margin", margin, 0.0, 0.5, "inflation of the robot disk for transit paths [m] (0.04)");
+    v("end_margin", end_margin, 0.0, 0.5, "inflation allowed on the end segments to start and goal [m] (0)");
+    v("end_search_radius", end_search_radius, 0.0, 2.0, "search radius for a full-margin point near start/goal [m] (0.4)");
+    v("max_iterations", max_iterations, 10, 10000000, "RRT-Connect iteration budget per query (20000)");
+    v("range", range, 0.02, 10.0, "RRT-Connect extension step [m] (0.5)");
+    v("simplify", simplify, "simplify the path (shortcuts, vertex reduction)");
+  }
+};
+
+enum class TransitStatus {
+  kExact,         // a path from start to goal, every point valid
+  kInvalidStart,  // start not valid even with the end margin, or no full-margin point near it
+  kInvalidGoal,   // the same for the goal
+  kNoSolution,    // budget exhausted or stopped without an exact solution (approximate = failure)
+  kInvalidPath,   // OMPL returned a path our own dense check rejects (should not happen)
+};
+const char* ToString(TransitStatus s);
+inline std::ostream& operator<<(std::ostream& os, TransitStatus s) { return os << ToString(s); }
+
+struct TransitResult {
+  TransitStatus status = TransitStatus::kNoSolution;
+  std::vector<Eigen::Vector2d> path;  // start ... goal, empty unless kExact
+  double length = 0.0;                // [m]
+  int iterations = 0;                 // planner iterations used
+
+  bool ok() const { return status == TransitStatus::kExact; }
+};
+
+class TransitPlanner {
+ public:
+  explicit TransitPlanner(const TransitPlannerOptions& options = {});
+
+  // Plans on the checker's belief. stop (optional) is polled every iteration in addition to the
+  // iteration budget; seed seeds every random source of this query.
+  TransitResult Plan(const FootprintChecker& checker, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                     uint32_t seed, const std::function<bool()>& stop = {}) const;
+
+  const TransitPlannerOptions& options() const { return options_; }
+
+ private:
+  TransitPlannerOptions options_;
+};
+
+double PathLength(const std::vector<Eigen::Vector2d>& path);
+
+}  // namespace meander::planner

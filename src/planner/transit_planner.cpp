@@ -1,0 +1,228 @@
+#include "meander/planner/transit_planner.hpp"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "meander/core/random.hpp"
+
+namespace meander::planner {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+// Uniform sampling of the R² box from our own portable generator.
+class SeededBoxSampler : public ob::StateSampler {
+ public:
+  SeededBoxSampler(const ob::StateSpace* space, uint64_t seed)
+      : ob::StateSampler(space), rng_(Rng::ForPurpose(seed, "transit_sampler")) {
+    bounds_ = space->as<ob::RealVectorStateSpace>()->getBounds();
+  }
+  void sampleUniform(ob::State* state) override {
+    auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 2; ++i) s->values[i] = rng_.Uniform(bounds_.low[i], bounds_.high[i]);
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    const auto* n = near->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 2; ++i)
+      s->values[i] = std::clamp(rng_.Uniform(n->values[i] - distance, n->values[i] + distance), bounds_.low[i],
+                                bounds_.high[i]);
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override {
+    auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    const auto* m = mean->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 2; ++i)
+      s->values[i] = std::clamp(rng_.Normal(m->values[i], stdDev), bounds_.low[i], bounds_.high[i]);
+  }
+
+ private:
+  ob::RealVectorBounds bounds_{2};
+  Rng rng_;
+};
+
+// OMPL keeps these generators protected; subclasses seed them per query.
+class SeededRRTConnect : public og::RRTConnect {
+ public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, uint32_t seed) : og::RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+    setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  }
+};
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+// The nearest point to p (cell centres, ties by index) with the full margin, reachable from p on
+// a straight segment valid with the end margin.
+std::optional<Eigen::Vector2d> NearestFullMargin(const FootprintChecker& checker, const Eigen::Vector2d& p,
+                                                 const TransitPlannerOptions& o) {
+  if (checker.IsValid(p, o.margin)) return p;
+  if (!checker.IsValidExact(p, o.end_margin)) return std::nullopt;
+  const auto& g = checker.geometry();
+  int pc = 0, pr = 0;
+  g.CellOf(p.x(), p.y(), &pc, &pr);
+  const int k = int(std::ceil(o.end_search_radius / g.resolution));
+  struct Cand {
+    double d;
+    size_t index;
+  };
+  std::vector<Cand> cands;
+  for (int r = pr - k; r <= pr + k; ++r) {
+    for (int c = pc - k; c <= pc + k; ++c) {
+      if (!g.Contains(c, r)) continue;
+      const Eigen::Vector2d q = g.CellCenter(c, r);
+      const double d = (q - p).norm();
+      if (d <= o.end_search_radius && checker.IsValid(q, o.margin)) cands.push_back({d, g.Index(c, r)});
+    }
+  }
+  std::sort(cands.begin(), cands.end(),
+            [](const Cand& a, const Cand& b) { return a.d != b.d ? a.d < b.d : a.index < b.index; });
+  for (const Cand& c : cands) {
+    const Eigen::Vector2d q = g.CellCenter(c.index);
+    if (checker.IsSegmentValidExact(p, q, o.end_margin)) return q;
+  }
+  return std::nullopt;
+}
+
+void SetXY(ob::ScopedState<ob::RealVectorStateSpace>& s, const Eigen::Vector2d& p) {
+  s[0] = p.x();
+  s[1] = p.y();
+}
+
+}  // namespace
+
+const char* ToString(TransitStatus s) {
+  switch (s) {
+    case TransitStatus::kExact: return "exact";
+    case TransitStatus::kInvalidStart: return "invalid_start";
+    case TransitStatus::kInvalidGoal: return "invalid_goal";
+    case TransitStatus::kNoSolution: return "no_solution";
+    case TransitStatus::kInvalidPath: return "invalid_path";
+  }
+  return "?";
+}
+
+double PathLength(const std::vector<Eigen::Vector2d>& path) {
+  double l = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) l += (path[i] - path[i - 1]).norm();
+  return l;
+}
+
+TransitPlanner::TransitPlanner(const TransitPlannerOptions& options) : options_(options) {}
+
+TransitResult TransitPlanner::Plan(const FootprintChecker& checker, const Eigen::Vector2d& start,
+                                   const Eigen::Vector2d& goal, uint32_t seed,
+                                   const std::function<bool()>& stop) const {
+  const TransitPlannerOptions& o = options_;
+  TransitResult result;
+  const auto s = NearestFullMargin(checker, start, o);
+  if (!s) {
+    result.status = TransitStatus::kInvalidStart;
+    return result;
+  }
+  const auto g = NearestFullMargin(checker, goal, o);
+  if (!g) {
+    result.status = TransitStatus::kInvalidGoal;
+    return result;
+  }
+  std::vector<Eigen::Vector2d> middle;
+  if (checker.IsSegmentValid(*s, *g, o.margin)) {
+    middle = {*s, *g};
+  } else {
+    // OMPL writes informational messages to the console; only warnings and errors are wanted.
+    // (The log level is process-wide state of OMPL's, harmless and the same for every query.)
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto& geo = checker.geometry();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, geo.origin_x);
+    bounds.setHigh(0, geo.x_max());
+    bounds.setLow(1, geo.origin_y);
+    bounds.setHigh(1, geo.y_max());
+    space->setBounds(bounds);
+    const uint64_t sampler_seed = seed;
+    space->setStateSamplerAllocator([sampler_seed](const ob::StateSpace* sp) -> ob::StateSamplerPtr {
+      return std::make_shared<SeededBoxSampler>(sp, sampler_seed);
+    });
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    const double margin = o.margin;
+    si->setStateValidityChecker([&checker, margin](const ob::State* st) {
+      const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
+      return checker.IsValid({v->values[0], v->values[1]}, margin);
+    });
+    // Motions are checked every quarter cell (the resolution is a fraction of the extent).
+    si->setStateValidityCheckingResolution(0.25 * geo.resolution / space->getMaximumExtent());
+    si->setup();
+    ob::ScopedState<ob::RealVectorStateSpace> st(space), gl(space);
+    SetXY(st, *s);
+    SetXY(gl, *g);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(st, gl);
+    SeededRRTConnect planner(si, seed);
+    planner.setRange(o.range);
+    planner.setProblemDefinition(pdef);
+    int iterations = 0;
+    const int budget = o.max_iterations;
+    const ob::PlannerTerminationCondition ptc([&iterations, budget, &stop]() {
+      return ++iterations > budget || (stop && stop());
+    });
+    const ob::PlannerStatus status = planner.solve(ptc);
+    result.iterations = std::min(iterations, budget);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+      result.status = TransitStatus::kNoSolution;
+      return result;
+    }
+    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    if (o.simplify) {
+      SeededSimplifier simplifier(si, seed ^ 0x5bd1e995u);
+      simplifier.reduceVertices(*path);
+      simplifier.shortcutPath(*path);
+      simplifier.collapseCloseVertices(*path);
+      simplifier.reduceVertices(*path);
+    }
+    for (size_t i = 0; i < path->getStateCount(); ++i) {
+      const auto* v = path->getState(i)->as<ob::RealVectorStateSpace::StateType>();
+      middle.emplace_back(v->values[0], v->values[1]);
+    }
+  }
+  // start -> s -> ... -> g -> goal, without repeated points.
+  std::vector<Eigen::Vector2d> full;
+  auto push = [&full](const Eigen::Vector2d& p) {
+    if (full.empty() || (full.back() - p).norm() > 1e-9) full.push_back(p);
+  };
+  push(start);
+  for (const auto& p : middle) push(p);
+  push(goal);
+  // Our own dense check, independent of OMPL's motion validator.
+  for (size_t i = 1; i < full.size(); ++i) {
+    const bool end_segment = (i == 1 && !checker.IsValid(start, o.margin)) ||
+                             (i + 1 == full.size() && !checker.IsValid(goal, o.margin));
+    const bool valid = end_segment ? checker.IsSegmentValidExact(full[i - 1], full[i], o.end_margin)
+                                   : checker.IsSegmentValid(full[i - 1], full[i], o.margin);
+    if (!valid) {
+      result.status = TransitStatus::kInvalidPath;
+      return result;
+    }
+  }
+  result.status = TransitStatus::kExact;
+  result.path = std::move(full);
+  result.length = PathLength(result.path);
+  return result;
+}
+
+}  // namespace meander::planner

@@ -1,0 +1,110 @@
+#include "meander/planner/transit_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "testing/belief_maps.hpp"
+
+namespace meander::planner {
+namespace {
+
+using occupancy::CellState;
+using testing::AddRoom;
+using testing::DiskOverKnownFree;
+using testing::MakeBelief;
+using testing::SetRect;
+
+constexpr double kRadius = 0.165;
+
+// Two 3 m x 3 m rooms side by side, a 0.1 m wall between them with a 0.8 m door at y in [1.1, 1.9].
+occupancy::OccupancyGrid2D TwoRooms(bool door_open) {
+  auto g = MakeBelief(-0.5, -0.5, 6.6, 3.5, 0.05, CellState::kUnknown);
+  AddRoom(g, {0.0, 0.0}, {6.1, 3.0});
+  SetRect(g, {3.0, -0.1}, {3.1, 3.1}, CellState::kOccupied);
+  if (door_open) SetRect(g, {3.0, 1.1}, {3.1, 1.9}, CellState::kFree);
+  return g;
+}
+
+::testing::AssertionResult PathCollisionFree(const occupancy::OccupancyGrid2D& g, const TransitResult& r) {
+  for (size_t i = 1; i < r.path.size(); ++i) {
+    const Eigen::Vector2d a = r.path[i - 1], b = r.path[i];
+    const int n = std::max(1, int(std::ceil((b - a).norm() / 0.01)));
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * (double(k) / n);
+      if (!DiskOverKnownFree(g, p, kRadius))
+        return ::testing::AssertionFailure() << "pose (" << p.x() << ", " << p.y() << ") on segment " << i
+                                             << " touches non-free space";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(TransitPlanner, FindsAPathThroughAnEightyCentimetreDoor) {
+  const auto belief = TwoRooms(true);
+  const FootprintChecker checker(belief, kRadius);
+  const TransitPlanner planner;
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    const TransitResult r = planner.Plan(checker, {1.0, 2.7}, {5.0, 2.7}, seed);
+    ASSERT_EQ(r.status, TransitStatus::kExact) << "seed " << seed;
+    ASSERT_GE(r.path.size(), 3u);
+    EXPECT_EQ(r.path.front(), Eigen::Vector2d(1.0, 2.7));
+    EXPECT_EQ(r.path.back(), Eigen::Vector2d(5.0, 2.7));
+    EXPECT_TRUE(PathCollisionFree(belief, r)) << "seed " << seed;
+    // Through the door the shortest path is about 4.4 m.
+    EXPECT_LT(r.length, 6.0) << "seed " << seed;
+    EXPECT_NEAR(r.length, PathLength(r.path), 1e-12);
+  }
+}
+
+TEST(TransitPlanner, SameSeedSamePath) {
+  const auto belief = TwoRooms(true);
+  const FootprintChecker checker(belief, kRadius);
+  const TransitPlanner planner;
+  const TransitResult a = planner.Plan(checker, {0.5, 0.5}, {5.5, 0.5}, 7);
+  const TransitResult b = planner.Plan(checker, {0.5, 0.5}, {5.5, 0.5}, 7);
+  ASSERT_TRUE(a.ok());
+  EXPECT_GT(a.iterations, 0);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(TransitPlanner, ClosedDoorIsNoSolutionNotAnApproximatePath) {
+  const auto belief = TwoRooms(false);
+  const FootprintChecker checker(belief, kRadius);
+  TransitPlannerOptions o;
+  o.max_iterations = 1500;
+  const TransitResult r = TransitPlanner(o).Plan(checker, {1.0, 2.5}, {5.0, 0.5}, 1);
+  EXPECT_EQ(r.status, TransitStatus::kNoSolution);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_GT(r.iterations, 0);
+}
+
+TEST(TransitPlanner, GoalInAWallOrInUnknownSpaceIsAnInvalidGoal) {
+  const auto belief = TwoRooms(true);
+  const FootprintChecker checker(belief, kRadius);
+  const TransitPlanner planner;
+  EXPECT_EQ(planner.Plan(checker, {1.0, 1.0}, {3.05, 0.5}, 1).status, TransitStatus::kInvalidGoal);
+  EXPECT_EQ(planner.Plan(checker, {1.0, 1.0}, {6.4, 3.3}, 1).status, TransitStatus::kInvalidGoal);
+  EXPECT_EQ(planner.Plan(checker, {-0.3, 1.0}, {1.0, 1.0}, 1).status, TransitStatus::kInvalidStart);
+}
+
+TEST(TransitPlanner, StopPredicateEndsTheSearch) {
+  const auto belief = TwoRooms(true);
+  const FootprintChecker checker(belief, kRadius);
+  const TransitResult r = TransitPlanner().Plan(checker, {1.0, 2.7}, {5.0, 2.7}, 1, [] { return true; });
+  EXPECT_EQ(r.status, TransitStatus::kNoSolution);
+}
+
+TEST(TransitPlanner, StartCloseToAWallIsLeftOnAStraightSegment) {
+  const auto belief = TwoRooms(true);
+  const FootprintChecker checker(belief, kRadius);
+  // 0.18 m from the left wall: the body fits, but not with the transit margin.
+  const Eigen::Vector2d start(0.18, 1.5);
+  ASSERT_FALSE(checker.IsValid(start, 0.04));
+  const TransitResult r = TransitPlanner().Plan(checker, start, {5.0, 1.5}, 3);
+  ASSERT_TRUE(r.ok()) << r.status;
+  EXPECT_TRUE(PathCollisionFree(belief, r));
+}
+
+}  // namespace
+}  // namespace meander::planner
