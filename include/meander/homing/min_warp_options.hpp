@@ -1,0 +1,63 @@
+#pragma once
+// Options of min-warping (paper §2; Möller et al. 2010 for the method's details). Defaults are
+// the paper's values. The scale set and its thresholds are comma-separated lists so that the
+// strict config loader (core/options.hpp) can read them; ParseScaleSet() validates them.
+
+#include <string>
+#include <vector>
+
+namespace meander::homing {
+
+struct MinWarpOptions {
+  int steps_alpha = 72;  // search steps of the movement direction α over [0, 2π) (§2)
+  int steps_psi = 72;    // search steps of the orientation change ψ over [0, 2π) (§2)
+  double w = 0.1;        // weight of the intensity term in J²(w), eq. (2) (§2)
+  // Scale factors σ for the vertical magnification of columns (§2), and the thresholds: a σ from
+  // eq. (1) in [t_k, t_{k+1}) uses scale k; σ outside [t_0, t_last) is not searched.
+  std::string scales = "0.4,0.5,0.625,0.8,1.0,1.25,1.6,2.0,2.5";
+  std::string thresholds = "0.0,0.45,0.56,0.71,0.9,1.12,1.42,1.8,2.25,3.0";
+  // "full": all α, ψ; "predicted": ±window_half_width around the predicted (α, ψ) when a
+  // prediction is given (§2: ±π/4 from the pose estimates), full search otherwise.
+  std::string search = "predicted";
+  double window_half_width = 0.7853981633974483;  // [rad] π/4 (§2)
+  // How a column is magnified about the horizon: "linear" scales the row index (the paper's
+  // vertical magnification), "tangent" maps elevation e to atan(tan(e)·σ), exact for a vertical
+  // wall. A refinement of ours, off by default.
+  std::string elevation_model = "linear";
+  // Refinement (off by default): also search with the images exchanged and keep the result of
+  // the direction with the smaller match value (Möller's later papers search both ways).
+  bool exchange = false;
+  // Refinement (off by default): refine the best (α, ψ) below the step size by a parabola
+  // through the match values of the neighbouring steps, separately in α and ψ.
+  bool subpixel = false;
+  // "fast": integer tables, AVX2 when the CPU has it, else the portable loops; "portable": the
+  // fast algorithm without intrinsics; "reference": plain scalar loops. All give the same result.
+  std::string implementation = "fast";
+
+  template <class V>
+  void Visit(V& v) {
+    v("steps_alpha", steps_alpha, 4, 3600, "movement-direction steps over 2π; must divide the image width (paper §2: 72)");
+    v("steps_psi", steps_psi, 4, 3600, "orientation-change steps over 2π; must divide the image width (§2: 72)");
+    v("w", w, 0.0, 1.0, "weight of the intensity term of the column distance J²(w), eq. 2 (§2: 0.1)");
+    v("scales", scales, {}, "comma-separated scale factors σ, ascending (§2: 0.4,...,2.5)");
+    v("thresholds", thresholds, {}, "comma-separated thresholds, one more than scales, ascending (§2: 0.0,...,3.0)");
+    v("search", search, {"full", "predicted"}, "search all (α, ψ) or only around the prediction (§2: predicted)");
+    v("window_half_width", window_half_width, 0.01, 3.15, "half width of the predicted search window [rad] (§2: π/4)");
+    v("elevation_model", elevation_model, {"linear", "tangent"}, "vertical magnification: row index (§2) or elevation tangent");
+    v("exchange", exchange, "refinement: search both ways with the images exchanged, keep the better");
+    v("subpixel", subpixel, "refinement: parabolic interpolation of the best (α, ψ) between steps");
+    v("implementation", implementation, {"fast", "portable", "reference"}, "search code: fast (SIMD), portable, reference");
+  }
+};
+
+// The parsed, validated scale set.
+struct ScaleSet {
+  std::vector<double> scales;      // ascending, all > 0
+  std::vector<double> thresholds;  // scales.size() + 1 values, ascending
+};
+
+// Parses options.scales / options.thresholds. Throws InputError("minwarp", field, problem) on a
+// malformed list, a count mismatch or values out of order.
+ScaleSet ParseScaleSet(const MinWarpOptions& options);
+
+}  // namespace meander::homing

@@ -1,0 +1,115 @@
+#pragma once
+// The precomputed column distances of min-warping (paper §2, eqs. 1 and 2): for every scale
+// factor σ_s of the scale set and every pair (snapshot column i, current column j) the distance
+// J²(w) between the two columns after vertical magnification about the horizon row.
+//
+// Magnification only ever enlarges (the scale set is inversion-symmetric, §2): for σ ≥ 1 the
+// current column is magnified by σ (a landmark farther from the current position appears lower
+// there), for σ < 1 the snapshot column by 1/σ. Row u counted from the horizon (u = 0 is the
+// bottom row, elevation [0°, 1°)) of the magnified column takes the source at elevation
+// (u + 0.5)/m ("linear", the paper) or atan(tan((u + 0.5)°)/m) ("tangent"), m the magnification,
+// linearly interpolated, clamped at the bottom row.
+//
+// Integer arithmetic, so that every implementation produces the same bytes: pixels are rounded
+// to 0..255 and magnified columns rounded to integers again; dot products of such columns are
+// exact in int32 and in float (every partial sum stays below 2^24 for height <= 256). J² is
+// evaluated in float by one fixed sequence of operations (no contraction) and stored as int16
+// in 0..32767 units of max‖column‖² / 32767 (J² never exceeds the larger squared column norm).
+//
+// Layout (chosen for the vectorised search): value (s, i, j) is stored at row (s, d, r) and
+// position k, where d = (j − i) mod W, i = k·q + r, q = W / steps_alpha; each row holds its
+// steps_alpha values followed by a cyclic copy so that any run of steps_alpha consecutive
+// positions starting below steps_alpha is contiguous.
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "meander/core/panorama.hpp"
+#include "meander/homing/min_warp_options.hpp"
+
+namespace meander::homing {
+
+// Everything of the search that depends only on the image width and the options: for each
+// snapshot-column offset x (in columns, 0..W-1, angle wrap(x·2π/W) from α) the runs of
+// current-column offsets y (signed columns, §2: x ∈ [0, π] → y ∈ [0, π − x], x ∈ [−π, 0) →
+// y ∈ [−π − x, 0]) that use the same scale index, σ = sin x / sin(x + y) (eq. 1). On the
+// movement axis (0/0) σ = 1.
+struct MinWarpGeometry {
+  struct Run {
+    int y_first = 0;  // first y [columns], inclusive
+    int y_last = 0;   // last y [columns], inclusive
+    int scale = 0;    // index into the scale set
+  };
+  int width = 0;
+  int steps_alpha = 0, steps_psi = 0;
+  int cols_per_alpha = 0, cols_per_psi = 0;  // W / steps
+  ScaleSet scale_set;
+  std::string elevation_model;
+  std::vector<int> run_begin;  // width + 1 entries: runs of x are runs[run_begin[x] .. run_begin[x+1])
+  std::vector<Run> runs;
+  int64_t candidates_per_hypothesis = 0;  // (x, y) pairs compared for one (α, ψ)
+};
+
+// Builds the geometry for images `width` columns wide. Throws InputError when a step count does
+// not divide the width or the scale set is malformed.
+std::shared_ptr<const MinWarpGeometry> BuildMinWarpGeometry(int width, const MinWarpOptions& options);
+
+// The scale index for angles x, y [rad] (eq. 1 and the thresholds), or -1 outside the thresholds.
+int SelectScale(const ScaleSet& set, double x, double y);
+
+class ScalePlaneStack {
+ public:
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int num_scales() const { return num_scales_; }
+  int cols_per_alpha() const { return q_; }
+  int steps_alpha() const { return steps_alpha_; }
+  int row_length() const { return row_length_; }
+  // J² units of one table step: J² = value · j2_per_unit.
+  double j2_per_unit() const { return j2_per_unit_; }
+  const MinWarpGeometry& geometry() const { return *geometry_; }
+  const std::shared_ptr<const MinWarpGeometry>& geometry_ptr() const { return geometry_; }
+
+  // Quantised J² between snapshot column i and current column j at scale s.
+  int16_t at(int s, int i, int j) const {
+    const int d = (j - i + width_) % width_;
+    return Row(s, d, i % q_)[i / q_];
+  }
+  // The row of (s, d, r): row_length() values, position k for snapshot column i = k·q + r.
+  const int16_t* Row(int s, int d, int r) const {
+    return data_.get() + ((size_t(s) * width_ + d) * q_ + r) * row_length_;
+  }
+  int16_t* MutableRow(int s, int d, int r) {
+    return data_.get() + ((size_t(s) * width_ + d) * q_ + r) * row_length_;
+  }
+  size_t bytes() const { return capacity_ * sizeof(int16_t); }
+
+  // Sets the shape; reuses the memory when it is large enough (contents undefined after).
+  void Reset(int width, int height, std::shared_ptr<const MinWarpGeometry> geometry, double j2_per_unit);
+
+ private:
+  int width_ = 0, height_ = 0, num_scales_ = 0, q_ = 1, steps_alpha_ = 0, row_length_ = 0;
+  double j2_per_unit_ = 1.0;
+  std::shared_ptr<const MinWarpGeometry> geometry_;
+  std::unique_ptr<int16_t[]> data_;
+  size_t capacity_ = 0;
+};
+
+// Throws InputError(source, field, problem) unless both images are non-empty, of one size, at
+// most 256 rows high and their width is divisible by both step counts.
+void CheckMinWarpInput(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
+                       const std::string& source);
+
+// The column distances for every scale (see above). `geometry` may be passed to reuse it (it
+// must match the width and options); otherwise it is built. options.implementation selects the
+// code; all give identical tables. Throws InputError on bad input (CheckMinWarpInput).
+ScalePlaneStack BuildScalePlanes(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
+                                 std::shared_ptr<const MinWarpGeometry> geometry = nullptr);
+// The same into an existing stack, reusing its memory (the particle filter calls this often).
+void BuildScalePlanesInto(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
+                          std::shared_ptr<const MinWarpGeometry> geometry, ScalePlaneStack& out);
+
+}  // namespace meander::homing

@@ -1,0 +1,394 @@
+// Column distances of min-warping for every scale (paper §2, eqs. 1 and 2); see the header for
+// the integer arithmetic that makes all implementations agree to the bit.
+
+#include "meander/homing/scale_plane_stack.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "internal/simd.hpp"
+#include "meander/core/angles.hpp"
+#include "meander/core/error.hpp"
+
+namespace meander::homing {
+namespace {
+
+constexpr int kMaxHeight = 256;  // float dot products of 0..255 columns stay exact below 2^24
+
+int RoundUp(int n, int m) { return (n + m - 1) / m * m; }
+
+// Rows counted from the horizon: u = 0 is the image's bottom row. Values rounded to 0..255.
+std::vector<int16_t> QuantizeFromHorizon(const Panorama& p) {
+  std::vector<int16_t> out(size_t(p.width) * p.height);
+  for (int u = 0; u < p.height; ++u) {
+    const float* src = &p.pixels[size_t(p.height - 1 - u) * p.width];
+    int16_t* dst = &out[size_t(u) * p.width];
+    for (int c = 0; c < p.width; ++c) {
+      const float v = std::clamp(src[c], 0.0f, 255.0f);
+      dst[c] = static_cast<int16_t>(std::floor(v + 0.5f));
+    }
+  }
+  return out;
+}
+
+// Source row (continuous, pixel centres at integers) and 8-bit weight of every output row of a
+// column magnified by m >= 1 about the horizon.
+struct MagnifyTap {
+  int i0 = 0, i1 = 0, w1 = 0;  // out = (v[i0]·(256 − w1) + v[i1]·w1 + 128) >> 8
+};
+
+std::vector<MagnifyTap> MagnifyTaps(int height, double m, const std::string& model) {
+  std::vector<MagnifyTap> taps(height);
+  for (int u = 0; u < height; ++u) {
+    const double e = u + 0.5;  // elevation of the output row centre [deg] (1 row per degree)
+    double src = model == "tangent" ? RadToDeg(std::atan(std::tan(DegToRad(std::min(e, 89.5))) / m)) : e / m;
+    double pos = std::max(src - 0.5, 0.0);
+    int i0 = std::min(static_cast<int>(std::floor(pos)), height - 1);
+    int i1 = std::min(i0 + 1, height - 1);
+    int w1 = static_cast<int>(std::lround((pos - i0) * 256.0));
+    if (w1 >= 256) {
+      i0 = i1;
+      w1 = 0;
+    }
+    taps[u] = {i0, i1, w1};
+  }
+  return taps;
+}
+
+// Magnifies every column (rows from the horizon, `width` columns) by m >= 1.
+std::vector<int16_t> Magnify(const std::vector<int16_t>& img, int width, int height, double m,
+                             const std::string& model) {
+  if (m == 1.0) return img;
+  const auto taps = MagnifyTaps(height, m, model);
+  std::vector<int16_t> out(img.size());
+  for (int u = 0; u < height; ++u) {
+    const MagnifyTap t = taps[u];
+    const int16_t* r0 = &img[size_t(t.i0) * width];
+    const int16_t* r1 = &img[size_t(t.i1) * width];
+    int16_t* dst = &out[size_t(u) * width];
+    for (int c = 0; c < width; ++c) dst[c] = static_cast<int16_t>((r0[c] * (256 - t.w1) + r1[c] * t.w1 + 128) >> 8);
+  }
+  return out;
+}
+
+std::vector<float> ColumnNorms(const std::vector<int16_t>& img, int width, int height, int64_t& max_norm2) {
+  std::vector<int32_t> n2(width, 0);
+  for (int u = 0; u < height; ++u)
+    for (int c = 0; c < width; ++c) n2[c] += int32_t(img[size_t(u) * width + c]) * img[size_t(u) * width + c];
+  std::vector<float> norms(width);
+  for (int c = 0; c < width; ++c) {
+    max_norm2 = std::max<int64_t>(max_norm2, n2[c]);
+    norms[c] = std::sqrt(static_cast<float>(n2[c]));
+  }
+  return norms;
+}
+
+// The two sides of every scale: A (snapshot, magnified when σ < 1) and B (current, magnified
+// when σ > 1), rows from the horizon, with their column norms.
+struct ScaleSides {
+  std::vector<std::vector<int16_t>> a, b;
+  std::vector<std::vector<float>> na, nb;
+  int64_t max_norm2 = 0;
+};
+
+ScaleSides MakeSides(const Panorama& snapshot, const Panorama& current, const MinWarpGeometry& g) {
+  const int W = snapshot.width, H = snapshot.height;
+  const auto snap = QuantizeFromHorizon(snapshot);
+  const auto cur = QuantizeFromHorizon(current);
+  ScaleSides sides;
+  for (double sigma : g.scale_set.scales) {
+    sides.a.push_back(sigma < 1.0 ? Magnify(snap, W, H, 1.0 / sigma, g.elevation_model) : snap);
+    sides.b.push_back(sigma > 1.0 ? Magnify(cur, W, H, sigma, g.elevation_model) : cur);
+    sides.na.push_back(ColumnNorms(sides.a.back(), W, H, sides.max_norm2));
+    sides.nb.push_back(ColumnNorms(sides.b.back(), W, H, sides.max_norm2));
+  }
+  return sides;
+}
+
+// Plain scalar loops over (s, i, j) in natural order.
+void BuildReference(const ScaleSides& sides, const MinWarpOptions& options, float units_per_j2, ScalePlaneStack& out) {
+  const int W = out.width(), H = out.height(), n = out.steps_alpha(), R = out.row_length();
+  const float w = static_cast<float>(options.w), w1 = static_cast<float>(1.0 - options.w);
+  for (int s = 0; s < out.num_scales(); ++s) {
+    const auto& a = sides.a[s];
+    const auto& b = sides.b[s];
+    for (int i = 0; i < W; ++i) {
+      for (int j = 0; j < W; ++j) {
+        int32_t g = 0;
+        for (int u = 0; u < H; ++u) g += int32_t(a[size_t(u) * W + i]) * b[size_t(u) * W + j];
+        const int d = (j - i + W) % W;
+        int16_t* row = out.MutableRow(s, d, i % out.cols_per_alpha());
+        const int16_t v = internal::QuantizedJ2(sides.na[s][i], sides.nb[s][j], static_cast<float>(g), w, w1,
+                                                units_per_j2);
+        for (int k = i / out.cols_per_alpha(); k < R; k += n) row[k] = v;
+      }
+    }
+  }
+}
+
+// The fast build works on columns permuted into the table's order: column i = k·q + r sits at
+// [u][r][k]. Side A has KA = RoundUp(n, 8) positions per (u, r) (zero padded), side B KB = 2n + 16
+// (cyclic), so that for fixed (r, d) the partners of k = 0, 1, 2 ... are consecutive.
+struct PermutedScale {
+  std::vector<float> a, b, na, nb;
+};
+
+PermutedScale Permute(const ScaleSides& sides, int s, int W, int H, int q, int n) {
+  const int KA = RoundUp(n, 8), KB = 2 * n + 16;
+  PermutedScale p;
+  p.a.assign(size_t(H) * q * KA, 0.0f);
+  p.b.assign(size_t(H) * q * KB, 0.0f);
+  p.na.assign(size_t(q) * KA, 0.0f);
+  p.nb.assign(size_t(q) * KB, 0.0f);
+  for (int r = 0; r < q; ++r) {
+    for (int k = 0; k < n; ++k) p.na[size_t(r) * KA + k] = sides.na[s][k * q + r];
+    for (int k = 0; k < KB; ++k) p.nb[size_t(r) * KB + k] = sides.nb[s][(k % n) * q + r];
+  }
+  for (int u = 0; u < H; ++u) {
+    const int16_t* a = &sides.a[s][size_t(u) * W];
+    const int16_t* b = &sides.b[s][size_t(u) * W];
+    for (int r = 0; r < q; ++r) {
+      float* pa = &p.a[(size_t(u) * q + r) * KA];
+      float* pb = &p.b[(size_t(u) * q + r) * KB];
+      for (int k = 0; k < n; ++k) pa[k] = a[k * q + r];
+      for (int k = 0; k < KB; ++k) pb[k] = b[(k % n) * q + r];
+    }
+  }
+  return p;
+}
+
+// One block of the fast build: rows (s, d_t = dr + q·(g0 + t), r) for t < count, positions
+// kb .. kb+7. Partner of position k in row d_t is B position k + e0 + g0 + t of residue rr.
+struct BlockArgs {
+  const PermutedScale* p;
+  int H, q, KA, KB, r, rr, e0, g0, kb, count;
+  float w, w1, units;
+};
+
+void BlockPortable(const BlockArgs& x, int16_t* const* rows) {
+  float acc[8][8] = {};
+  for (int u = 0; u < x.H; ++u) {
+    const float* a = &x.p->a[(size_t(u) * x.q + x.r) * x.KA + x.kb];
+    const float* b = &x.p->b[(size_t(u) * x.q + x.rr) * x.KB + x.kb + x.e0 + x.g0];
+    for (int t = 0; t < 8; ++t)
+      for (int l = 0; l < 8; ++l) acc[t][l] += a[l] * b[t + l];
+  }
+  const float* na = &x.p->na[size_t(x.r) * x.KA + x.kb];
+  const float* nb = &x.p->nb[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
+  for (int t = 0; t < x.count; ++t)
+    for (int l = 0; l < 8; ++l) rows[t][x.kb + l] = internal::QuantizedJ2(na[l], nb[t + l], acc[t][l], x.w, x.w1, x.units);
+}
+
+#if MEANDER_HOMING_HAVE_AVX2_PATH
+MEANDER_TARGET_AVX2 void BlockAvx2(const BlockArgs& x, int16_t* const* rows) {
+  __m256 acc0 = _mm256_setzero_ps(), acc1 = acc0, acc2 = acc0, acc3 = acc0, acc4 = acc0, acc5 = acc0, acc6 = acc0,
+         acc7 = acc0;
+  const float* a = &x.p->a[size_t(x.r) * x.KA + x.kb];
+  const float* b = &x.p->b[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
+  const size_t sa = size_t(x.q) * x.KA, sb = size_t(x.q) * x.KB;
+  // Products of integers below 256 summed below 2^24: exact, so the fused multiply-add gives the
+  // same bits as the scalar loops.
+  for (int u = 0; u < x.H; ++u, a += sa, b += sb) {
+    const __m256 va = _mm256_loadu_ps(a);
+    acc0 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 0), acc0);
+    acc1 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 1), acc1);
+    acc2 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 2), acc2);
+    acc3 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 3), acc3);
+    acc4 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 4), acc4);
+    acc5 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 5), acc5);
+    acc6 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 6), acc6);
+    acc7 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 7), acc7);
+  }
+  const __m256 acc[8] = {acc0, acc1, acc2, acc3, acc4, acc5, acc6, acc7};
+  const __m256 na = _mm256_loadu_ps(&x.p->na[size_t(x.r) * x.KA + x.kb]);
+  const float* nb = &x.p->nb[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
+  const __m256 w = _mm256_set1_ps(x.w), w1 = _mm256_set1_ps(x.w1), units = _mm256_set1_ps(x.units);
+  const __m256 zero = _mm256_setzero_ps(), cap = _mm256_set1_ps(32767.0f), half = _mm256_set1_ps(0.5f);
+  for (int t = 0; t < x.count; ++t) {
+    // The same operations in the same order as internal::QuantizedJ2.
+    const __m256 vnb = _mm256_loadu_ps(nb + t);
+    __m256 t1 = _mm256_sub_ps(na, vnb);
+    t1 = _mm256_mul_ps(t1, t1);
+    t1 = _mm256_mul_ps(t1, w);
+    __m256 t2 = _mm256_mul_ps(na, vnb);
+    t2 = _mm256_sub_ps(t2, acc[t]);
+    t2 = _mm256_mul_ps(t2, w1);
+    __m256 j2 = _mm256_add_ps(t1, t2);
+    j2 = _mm256_max_ps(j2, zero);
+    __m256 qv = _mm256_mul_ps(j2, units);
+    qv = _mm256_min_ps(qv, cap);
+    const __m256i iv = _mm256_cvttps_epi32(_mm256_add_ps(qv, half));
+    const __m128i packed = _mm_packs_epi32(_mm256_castsi256_si128(iv), _mm256_extracti128_si256(iv, 1));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(rows[t] + x.kb), packed);
+  }
+}
+#endif
+
+void BuildFast(const ScaleSides& sides, const MinWarpOptions& options, float units_per_j2, bool avx2,
+               ScalePlaneStack& out) {
+  const int W = out.width(), H = out.height(), q = out.cols_per_alpha(), n = out.steps_alpha(), R = out.row_length();
+  const int KA = RoundUp(n, 8), KB = 2 * n + 16;
+  for (int s = 0; s < out.num_scales(); ++s) {
+    const PermutedScale p = Permute(sides, s, W, H, q, n);
+    BlockArgs x{&p, H, q, KA, KB, 0, 0, 0, 0, 0, 0, static_cast<float>(options.w),
+                static_cast<float>(1.0 - options.w), units_per_j2};
+    for (int r = 0; r < q; ++r) {
+      for (int dr = 0; dr < q; ++dr) {
+        x.r = r;
+        x.rr = (r + dr) % q;
+        x.e0 = (r + dr) / q;
+        for (x.g0 = 0; x.g0 < n; x.g0 += 8) {
+          x.count = std::min(8, n - x.g0);
+          int16_t* rows[8];
+          for (int t = 0; t < x.count; ++t) rows[t] = out.MutableRow(s, dr + q * (x.g0 + t), r);
+          for (x.kb = 0; x.kb < n; x.kb += 8) {
+#if MEANDER_HOMING_HAVE_AVX2_PATH
+            if (avx2) {
+              BlockAvx2(x, rows);
+              continue;
+            }
+#endif
+            BlockPortable(x, rows);
+          }
+          // Cyclic continuation of each row (the search reads runs that wrap around).
+          for (int t = 0; t < x.count; ++t)
+            for (int k = n; k < R; ++k) rows[t][k] = rows[t][k - n];
+        }
+      }
+    }
+  }
+  (void)avx2;
+}
+
+}  // namespace
+
+int SelectScale(const ScaleSet& set, double x, double y) {
+  const double num = std::sin(x), den = std::sin(x + y);
+  double sigma;
+  if (std::abs(num) < 1e-12 && std::abs(den) < 1e-12) {
+    sigma = 1.0;  // on the movement axis: 0/0, the column keeps its size
+  } else if (std::abs(den) < 1e-12) {
+    return -1;  // σ → ∞
+  } else {
+    sigma = num / den;
+  }
+  const auto& t = set.thresholds;
+  if (!(sigma >= t.front()) || !(sigma < t.back())) return -1;
+  const auto it = std::upper_bound(t.begin(), t.end(), sigma);
+  return static_cast<int>(it - t.begin()) - 1;
+}
+
+std::shared_ptr<const MinWarpGeometry> BuildMinWarpGeometry(int width, const MinWarpOptions& options) {
+  if (width <= 0) throw InputError("minwarp", "image width", "must be positive");
+  if (width % options.steps_alpha != 0)
+    throw InputError("minwarp", "steps_alpha",
+                     std::to_string(options.steps_alpha) + " does not divide the image width " + std::to_string(width));
+  if (width % options.steps_psi != 0)
+    throw InputError("minwarp", "steps_psi",
+                     std::to_string(options.steps_psi) + " does not divide the image width " + std::to_string(width));
+  auto g = std::make_shared<MinWarpGeometry>();
+  g->width = width;
+  g->steps_alpha = options.steps_alpha;
+  g->steps_psi = options.steps_psi;
+  g->cols_per_alpha = width / options.steps_alpha;
+  g->cols_per_psi = width / options.steps_psi;
+  g->scale_set = ParseScaleSet(options);
+  g->elevation_model = options.elevation_model;
+  const double step = kTwoPi / width;
+  const int half = width / 2;
+  for (int xo = 0; xo < width; ++xo) {
+    g->run_begin.push_back(static_cast<int>(g->runs.size()));
+    // x in columns, wrapped to [-W/2, W/2); x = 0 takes the branch y >= 0 (§2's two intervals).
+    const int xc = xo < (width + 1) / 2 ? xo : xo - width;
+    int y_first, y_last;
+    if (xc >= 0) {
+      y_first = 0;
+      y_last = half - xc;
+    } else {
+      y_first = -half - xc;
+      y_last = 0;
+    }
+    for (int y = y_first; y <= y_last; ++y) {
+      const int s = SelectScale(g->scale_set, xc * step, y * step);
+      if (s < 0) continue;
+      ++g->candidates_per_hypothesis;
+      if (!g->runs.empty() && static_cast<int>(g->runs.size()) > g->run_begin.back() && g->runs.back().scale == s &&
+          g->runs.back().y_last == y - 1) {
+        g->runs.back().y_last = y;
+      } else {
+        g->runs.push_back({y, y, s});
+      }
+    }
+  }
+  g->run_begin.push_back(static_cast<int>(g->runs.size()));
+  return g;
+}
+
+void ScalePlaneStack::Reset(int width, int height, std::shared_ptr<const MinWarpGeometry> geometry,
+                            double j2_per_unit) {
+  width_ = width;
+  height_ = height;
+  geometry_ = std::move(geometry);
+  num_scales_ = static_cast<int>(geometry_->scale_set.scales.size());
+  q_ = geometry_->cols_per_alpha;
+  steps_alpha_ = geometry_->steps_alpha;
+  row_length_ = 2 * steps_alpha_ + 16;
+  j2_per_unit_ = j2_per_unit;
+  const size_t need = size_t(num_scales_) * width_ * q_ * row_length_;
+  if (need > capacity_) {
+    data_ = std::make_unique_for_overwrite<int16_t[]>(need);
+    capacity_ = need;
+  }
+}
+
+void CheckMinWarpInput(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
+                       const std::string& source) {
+  if (snapshot.empty() || current.empty()) throw InputError(source, "image", "an image is empty (no pixels)");
+  if (snapshot.width != current.width || snapshot.height != current.height)
+    throw InputError(source, "image size",
+                     "the images differ in size: " + std::to_string(snapshot.width) + "x" +
+                         std::to_string(snapshot.height) + " vs " + std::to_string(current.width) + "x" +
+                         std::to_string(current.height) + " (they must be equal)");
+  if (snapshot.pixels.size() != size_t(snapshot.width) * snapshot.height ||
+      current.pixels.size() != size_t(current.width) * current.height)
+    throw InputError(source, "image", "pixel count does not match width x height");
+  if (snapshot.height > kMaxHeight)
+    throw InputError(source, "image height", std::to_string(snapshot.height) + " rows; allowed 1 .. 256");
+  if (snapshot.width % options.steps_alpha != 0)
+    throw InputError(source, "image width",
+                     std::to_string(snapshot.width) + " is not divisible by minwarp.steps_alpha = " +
+                         std::to_string(options.steps_alpha));
+  if (snapshot.width % options.steps_psi != 0)
+    throw InputError(source, "image width",
+                     std::to_string(snapshot.width) + " is not divisible by minwarp.steps_psi = " +
+                         std::to_string(options.steps_psi));
+}
+
+void BuildScalePlanesInto(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
+                          std::shared_ptr<const MinWarpGeometry> geometry, ScalePlaneStack& out) {
+  CheckMinWarpInput(snapshot, current, options, "min-warping input");
+  if (!geometry || geometry->width != snapshot.width || geometry->steps_alpha != options.steps_alpha ||
+      geometry->steps_psi != options.steps_psi || geometry->elevation_model != options.elevation_model)
+    geometry = BuildMinWarpGeometry(snapshot.width, options);
+  const ScaleSides sides = MakeSides(snapshot, current, *geometry);
+  // J² never exceeds the larger squared column norm (eq. 2 with non-negative pixels), so this
+  // unit never saturates; an all-black pair gives an all-zero table.
+  const float units_per_j2 = sides.max_norm2 > 0 ? 32767.0f / static_cast<float>(sides.max_norm2) : 0.0f;
+  const double j2_per_unit = sides.max_norm2 > 0 ? static_cast<double>(sides.max_norm2) / 32767.0 : 0.0;
+  out.Reset(snapshot.width, snapshot.height, geometry, j2_per_unit);
+  if (options.implementation == "reference") {
+    BuildReference(sides, options, units_per_j2, out);
+  } else {
+    BuildFast(sides, options, units_per_j2, options.implementation == "fast" && internal::CpuHasAvx2(), out);
+  }
+}
+
+ScalePlaneStack BuildScalePlanes(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
+                                 std::shared_ptr<const MinWarpGeometry> geometry) {
+  ScalePlaneStack stack;
+  BuildScalePlanesInto(snapshot, current, options, std::move(geometry), stack);
+  return stack;
+}
+
+}  // namespace meander::homing
