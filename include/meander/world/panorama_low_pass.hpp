@@ -1,0 +1,22 @@
+#pragma once
+// The paper's optional post-filter for rendered views (§5.5, Fig. 9 bottom): "a Gaussian
+// low-pass filter is applied in the frequency domain (relative cutoff frequency 0.3, i.e. the
+// standard deviation of the kernel is 0.3 times the maximal frequency)". The maximal frequency
+// is the Nyquist frequency, 0.5 cycles per pixel, so the transfer function is
+// H(f) = exp(-f^2 / (2 (0.3 * 0.5)^2)) per axis (about a 1.06 px spatial sigma).
+//
+// Horizontally the panorama is cyclic, so the filter is exactly the DFT multiplication,
+// realised as a circular convolution with the inverse DFT of H (the kernel is cut where it falls
+// below 1e-9 of its peak). Vertically the image is not cyclic; it is mirrored at the top and
+// bottom rows (a period of 2H) so that the horizon row does not mix with the top row.
+
+#include <cstddef>  // before panorama.hpp, which uses size_t without including it
+
+#include "meander/core/panorama.hpp"
+
+namespace meander::world {
+
+// relative_cutoff in (0, 1]; values at or above about 3 leave the image practically unchanged.
+void GaussianLowPass(Panorama& image, double relative_cutoff);
+
+}  // namespace meander::world

@@ -1,0 +1,169 @@
+#include "meander/world/panoramic_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "meander/core/error.hpp"
+#include "meander/world/grid_ray_caster.hpp"
+#include "meander/world/panorama_low_pass.hpp"
+
+namespace meander::world {
+namespace {
+
+void CheckRange(const char* key, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi))
+    throw InputError("", std::string("renderer.") + key,
+                     "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(value));
+}
+
+void Validate(const RendererOptions& o) {
+  CheckRange("width", o.width, 8, 3600);
+  CheckRange("height", o.height, 1, 89);
+  CheckRange("samples_azimuth", o.samples_azimuth, 1, 16);
+  CheckRange("samples_elevation", o.samples_elevation, 1, 16);
+  CheckRange("ceiling_grey", o.ceiling_grey, 0.0, 255.0);
+  CheckRange("low_pass_cutoff", o.low_pass_cutoff, 0.01, 10.0);
+  CheckRange("camera_height", o.camera_height, 0.0, 100.0);
+}
+
+// Chebyshev (L-infinity) distance in cells from every cell to the nearest cell with spans, by the
+// classic two-pass chamfer sweep with unit weights on all 8 neighbours (exact for L-infinity).
+std::vector<uint8_t> ClearanceField(const FloorPlan& plan) {
+  const int w = plan.grid.width, h = plan.grid.height;
+  std::vector<uint8_t> d(plan.grid.size());
+  for (size_t i = 0; i < d.size(); ++i) d[i] = plan.span_begin[i] == plan.span_begin[i + 1] ? 255 : 0;
+  auto relax = [&](int c, int r, int nc, int nr) {
+    if (nc < 0 || nr < 0 || nc >= w || nr >= h) return;
+    uint8_t& here = d[size_t(r) * w + c];
+    const uint8_t there = d[size_t(nr) * w + nc];
+    if (there + 1 < here) here = static_cast<uint8_t>(there + 1);
+  };
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      relax(c, r, c - 1, r);
+      relax(c, r, c - 1, r - 1);
+      relax(c, r, c, r - 1);
+      relax(c, r, c + 1, r - 1);
+    }
+  for (int r = h - 1; r >= 0; --r)
+    for (int c = w - 1; c >= 0; --c) {
+      relax(c, r, c + 1, r);
+      relax(c, r, c + 1, r + 1);
+      relax(c, r, c, r + 1);
+      relax(c, r, c - 1, r + 1);
+    }
+  return d;
+}
+
+}  // namespace
+
+PanoramicRenderer::PanoramicRenderer(const FloorPlan& plan, const RendererOptions& options)
+    : plan_(plan), options_((Validate(options), options)), texture_(plan.texture, options.texture_grid) {
+  clearance_ = ClearanceField(plan);
+  const int m = options_.height * options_.samples_elevation;
+  tangents_.resize(m);
+  for (int i = 0; i < m; ++i) {
+    const double elevation_deg = (i + 0.5) / options_.samples_elevation;
+    tangents_[i] = static_cast<float>(std::tan(elevation_deg * std::numbers::pi / 180.0));
+  }
+  for (const Span& s : plan.span_data) z_top_ = std::max(z_top_, double(s.z_max));
+}
+
+Panorama PanoramicRenderer::Render(const Pose2& camera_pose) const {
+  Panorama out;
+  Render(camera_pose, &out);
+  return out;
+}
+
+void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
+  const int w = options_.width, h = options_.height;
+  const int sa = options_.samples_azimuth, se = options_.samples_elevation;
+  const int m = h * se;
+  if (out->width != w || out->height != h) *out = Panorama(w, h);
+
+  // Heading as a whole number of columns plus a quantised fraction (see the header: exact roll).
+  const double col_step = 2.0 * std::numbers::pi / w;
+  const double heading_cols = pose.theta / col_step;
+  double whole = std::floor(heading_cols);
+  double frac = std::round((heading_cols - whole) * 16777216.0) / 16777216.0;
+  if (frac >= 1.0) {
+    frac -= 1.0;
+    whole += 1.0;
+  }
+  const int shift = static_cast<int>(std::fmod(std::fmod(whole, double(w)) + w, double(w)));
+
+  const GridGeometry& grid = plan_.grid;
+  const double ox = pose.x, oy = pose.y, hc = options_.camera_height;
+  const double res = grid.resolution;
+  const double t_far = std::hypot(grid.x_max() - grid.origin_x, grid.y_max() - grid.origin_y) +
+                       std::hypot(ox - grid.origin_x, oy - grid.origin_y);
+  const float ceiling = static_cast<float>(options_.ceiling_grey);
+  const float* tan_begin = tangents_.data();
+  const float* tan_end = tan_begin + m;
+  const uint32_t* span_begin = plan_.span_begin.data();
+  const Span* spans = plan_.span_data.data();
+  const double inv_samples = 1.0 / (double(sa) * se);
+
+  std::vector<float> value(m);
+  std::vector<uint8_t> filled(m);
+  std::vector<double> row_sum(h);
+
+  for (int j = 0; j < w; ++j) {
+    std::fill(row_sum.begin(), row_sum.end(), 0.0);
+    for (int s = 0; s < sa; ++s) {
+      const double azimuth = (j + frac + (s + 0.5) / sa - 0.5) * col_step;
+      const double dx = std::cos(azimuth), dy = std::sin(azimuth);
+      std::fill(filled.begin(), filled.end(), uint8_t{0});
+      int remaining = m, lowest = 0;
+      GridRayTraversal ray(grid, ox, oy, dx, dy, t_far);
+      while (ray.valid()) {
+        const size_t cell = ray.index();
+        const uint8_t clearance = clearance_[cell];
+        if (clearance >= 3) {
+          ray.SkipTo(ray.t_enter() + (clearance - 1) * res, dx, dy);
+          continue;
+        }
+        if (clearance == 0) {
+          // Near face of the cell; a camera inside a solid cell sees it at (almost) zero range.
+          const double te = std::max(ray.t_enter(), 1e-9), tx = ray.t_exit();
+          if (hc + tangents_[lowest] * te > z_top_) break;  // every empty sample passes above everything
+          for (uint32_t k = span_begin[cell]; k < span_begin[cell + 1]; ++k) {
+            const double z0 = spans[k].z_min, z1 = spans[k].z_max;
+            if (z1 <= hc) continue;  // below the horizon: the floor side is never visible
+            // Sample with tangent T meets the span inside the cell iff hc + T*te <= z1 and
+            // hc + T*tx >= z0 (the ray rises monotonically through the cell).
+            const double t_hi = (z1 - hc) / te;
+            const double t_lo = z0 > hc ? (z0 - hc) / tx : -1.0;
+            const int i_lo = static_cast<int>(std::lower_bound(tan_begin, tan_end, static_cast<float>(t_lo)) - tan_begin);
+            const int i_hi = static_cast<int>(std::upper_bound(tan_begin, tan_end, static_cast<float>(t_hi)) - tan_begin);
+            for (int i = std::max(i_lo, lowest); i < i_hi; ++i) {
+              if (filled[i]) continue;
+              const double tan_el = tangents_[i];
+              // The ray enters the span through the cell's near face, or rises into it from below.
+              const double t_hit = hc + tan_el * te >= z0 ? te : (z0 - hc) / tan_el;
+              value[i] = texture_.Sample(ox + t_hit * dx, oy + t_hit * dy, hc + tan_el * t_hit);
+              filled[i] = 1;
+              --remaining;
+            }
+          }
+          if (remaining == 0) break;
+          while (filled[lowest]) ++lowest;
+        }
+        ray.Next();
+      }
+      for (int i = 0; i < m; ++i) row_sum[i / se] += filled[i] ? value[i] : ceiling;
+    }
+    const int c = (j - shift + w) % w;
+    for (int b = 0; b < h; ++b) out->at(h - 1 - b, c) = static_cast<float>(row_sum[b] * inv_samples);
+  }
+  if (options_.low_pass) GaussianLowPass(*out, options_.low_pass_cutoff);
+}
+
+Panorama RenderPanorama(const FloorPlan& plan, const Pose2& camera_pose, const RendererOptions& options) {
+  return PanoramicRenderer(plan, options).Render(camera_pose);
+}
+
+}  // namespace meander::world
