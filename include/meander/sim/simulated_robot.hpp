@@ -10,6 +10,7 @@
 // never passes through anything.
 
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "meander/control/robot_interface.hpp"
@@ -58,6 +59,8 @@ class SimulatedRobot final : public control::RobotInterface {
   homing::View CaptureView() override;
 
   // --- world side only (the app and the evaluation; never handed to the robot side) ---
+  // Installs the camera's renderer (e.g. once it is known that the homing method needs images).
+  void SetCamera(Camera camera) { camera_ = std::move(camera); }
   const Pose2& true_pose() const { return pose_; }
   // The true pose after every cycle, starting with the start pose.
   const std::vector<Pose2>& true_path() const { return path_; }

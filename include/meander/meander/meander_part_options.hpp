@@ -1,0 +1,37 @@
+#pragma once
+// Options of one meander part (paper §4.1, §8.2, §8.3; DESIGN.md §3). Defaults are the paper's
+// simulation values.
+
+namespace meander::meander {
+
+struct MeanderPartOptions {
+  double lane_distance = 0.3;      // [m] inter-lane distance (§4.1: 0.3, slightly below the diameter)
+  double node_distance = 0.1;      // [m] D: a map node and a homing correction every D on a lane (§3.3, §8.2)
+  int max_snapshots = 20;          // snapshots (map nodes) per lane (§8.2: 20)
+  int max_lanes = 14;              // lanes per part (§8.2: 14)
+  double front_stop = 0.3;         // [m] a lane ends when the obstacle ahead is closer than this to the front (§8.3)
+  double side_clearance = 0.05;    // [m] a further lane fits when the body keeps this from the obstacle beside it
+  double turn_tolerance = 0.005;   // [rad] a turn on the spot ends within this of its target heading
+  // Compass-only corrections in turns and lane switches, after every this many metres of wheel
+  // travel (each wheel covers 0.1 m/s in a turn: about every 10 cycles, as on lanes, §3.3).
+  double turn_correction_distance = 0.1;
+  bool corrections = true;         // false: odometry only, no range or homing corrections (§8.1, Fig. 10)
+  int max_cycles = 100000;         // safety limit on control cycles per part
+
+  template <class V>
+  void Visit(V& v) {
+    v("lane_distance", lane_distance, 0.05, 2.0, "inter-lane distance [m] (paper §4.1: 0.3)");
+    v("node_distance", node_distance, 0.01, 1.0, "map node / homing correction spacing D [m] (§3.3: 0.1)");
+    v("max_snapshots", max_snapshots, 2, 10000, "snapshots per lane (§8.2: 20)");
+    v("max_lanes", max_lanes, 1, 10000, "lanes per part (§8.2: 14)");
+    v("front_stop", front_stop, 0.0, 2.0, "lane ends when the obstacle ahead is closer to the front [m] (§8.3: 0.3)");
+    v("side_clearance", side_clearance, 0.0, 1.0, "clearance a further lane needs beside it [m]");
+    v("turn_tolerance", turn_tolerance, 1e-6, 0.5, "turn on the spot ends within this of the target [rad]");
+    v("turn_correction_distance", turn_correction_distance, 0.01, 10.0,
+      "compass correction in turns/switches every this much wheel travel [m] (§4.1)");
+    v("corrections", corrections, "apply range and homing corrections (false: pure odometry, §8.1)");
+    v("max_cycles", max_cycles, 1, 100000000, "safety limit of control cycles per part");
+  }
+};
+
+}  // namespace meander::meander

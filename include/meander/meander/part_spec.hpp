@@ -1,0 +1,36 @@
+#pragma once
+// What a meander part is asked to do, in the robot's own terms (robot side: estimates and map
+// ids, never the truth). The whole-apartment planner (§10.1) builds one of these for every part
+// it adds; the paper's experiment (§8) is one part along a wall from the dock.
+
+#include <optional>
+
+#include "meander/topomap/map_node.hpp"
+
+namespace meander::meander {
+
+enum class Side { kLeft, kRight };
+
+// How the first lane keeps straight (§3.4, §4.1).
+enum class FirstLaneGuide {
+  kWall,      // along a wall seen by the range sensors (range correction, §3.4)
+  kMapNodes,  // along the border lane of an earlier part (homing against its nodes, §10.1)
+};
+
+struct PartSpec {
+  int part_id = 0;
+  // Lane 0 runs along this heading (the start pose estimate's heading by default, see below).
+  double lane_angle = 0.0;  // [rad] beta of the first lane, map frame
+  // Which side of the first lane the further lanes go to. nullopt: the side away from the wall
+  // (kWall), decided from the first range scan.
+  std::optional<Side> next_side;
+  FirstLaneGuide guide = FirstLaneGuide::kWall;
+  // kWall: on which side the followed wall is. nullopt: the side whose beam sees it nearer.
+  std::optional<Side> wall_side;
+  // kMapNodes: the lane of an earlier part that lane 0 runs next to (its "previous lane").
+  std::optional<topomap::LaneKey> border_lane;
+  // [m] lanes end after this length; 0 = no limit beyond snapshots, obstacles and the previous lane.
+  double max_lane_length = 0.0;
+};
+
+}  // namespace meander::meander

@@ -1,0 +1,364 @@
+#include "meander/meander/meander_part.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace meander::meander {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double SideSign(Side s) { return s == Side::kLeft ? 1.0 : -1.0; }
+
+homing::HomingPrediction Predict(const Pose2& landmark, const Pose2& current) {
+  homing::HomingPrediction p;
+  p.home_angle = WrapAngle(std::atan2(landmark.y - current.y, landmark.x - current.x) - current.theta);
+  p.compass = WrapAngle(landmark.theta - current.theta);
+  return p;
+}
+
+}  // namespace
+
+const char* PhaseName(PartPhase phase) {
+  switch (phase) {
+    case PartPhase::kStart: return "start";
+    case PartPhase::kLane: return "lane";
+    case PartPhase::kTurnToSwitch: return "turn";
+    case PartPhase::kSwitch: return "switch";
+    case PartPhase::kTurnToLane: return "turn";
+    case PartPhase::kDone: return "done";
+  }
+  return "?";
+}
+
+const char* PartEndName(PartEnd end) {
+  switch (end) {
+    case PartEnd::kNone: return "running";
+    case PartEnd::kMaxLanes: return "max_lanes";
+    case PartEnd::kNoSpace: return "no_space";
+    case PartEnd::kBlocked: return "blocked";
+    case PartEnd::kCycleLimit: return "cycle_limit";
+  }
+  return "?";
+}
+
+MeanderPart::MeanderPart(const MeanderPartOptions& options, const control::LaneControllerOptions& controller,
+                         const RobotGeometry& geometry, const PartSpec& spec, control::RobotInterface& robot,
+                         localization::ParticleFilter& filter, topomap::TopoMetricMap& map,
+                         topomap::LandmarkSelector& landmarks, homing::HomingMethod& homing)
+    : options_(options),
+      controller_options_(controller),
+      geometry_(geometry),
+      spec_(spec),
+      robot_(robot),
+      filter_(filter),
+      map_(map),
+      landmarks_(landmarks),
+      homing_(homing),
+      steering_(controller) {}
+
+bool MeanderPart::Step() {
+  if (done()) return false;
+  if (progress_.cycles >= options_.max_cycles) {
+    Finish(PartEnd::kCycleLimit);
+    return false;
+  }
+  // Phase changes take no time; loop until one cycle of motion happened (bounded: every change
+  // without motion moves the state machine forward).
+  for (int guard = 0; guard < 16 && !done(); ++guard) {
+    bool moved = false;
+    switch (progress_.phase) {
+      case PartPhase::kStart: Begin(); break;
+      case PartPhase::kLane: moved = DriveLane(); break;
+      case PartPhase::kTurnToSwitch:
+      case PartPhase::kTurnToLane: moved = Turn(); break;
+      case PartPhase::kSwitch: moved = Switch(); break;
+      case PartPhase::kDone: return false;
+    }
+    if (moved) break;
+  }
+  return !done();
+}
+
+void MeanderPart::Begin() {
+  const Pose2 est = filter_.Estimate();
+  estimated_path_.push_back(est);
+  control::Lane first{est.position(), spec_.lane_angle};
+  side_ = spec_.next_side.value_or(Side::kLeft);
+  if (spec_.guide == FirstLaneGuide::kWall) {
+    // The followed wall (§3.4): parallel to the lane, at the perpendicular distance the side
+    // beams see now. The robot knows only that it stands beside a wall, not where the wall is.
+    const RangeScan scan = robot_.ReadRanges();
+    double sum[2] = {0, 0};
+    int count[2] = {0, 0};  // [0] left, [1] right
+    for (const RangeReading& r : scan.readings) {
+      const double b = WrapAngle(r.bearing);
+      if (!r.hit || std::abs(std::sin(b)) < std::sin(DegToRad(45.0))) continue;
+      const int k = b > 0 ? 0 : 1;
+      sum[k] += r.range * std::abs(std::sin(b));
+      ++count[k];
+    }
+    const double left = count[0] ? sum[0] / count[0] : kInf, right = count[1] ? sum[1] / count[1] : kInf;
+    wall_side_ = spec_.wall_side.value_or(left < right ? Side::kLeft : Side::kRight);
+    const double d = wall_side_ == Side::kLeft ? left : right;
+    if (!spec_.next_side) side_ = wall_side_ == Side::kLeft ? Side::kRight : Side::kLeft;
+    wall_.direction = first.direction();
+    wall_.point = est.position() + SideSign(wall_side_) * (std::isfinite(d) ? d : 1e6) * first.left_normal();
+    if (!std::isfinite(d)) spec_.guide = FirstLaneGuide::kMapNodes;  // no wall in sight: odometry only
+  }
+  StartLane(first);
+}
+
+std::optional<topomap::LaneKey> MeanderPart::PreviousLane() const {
+  if (progress_.lane > 0) return topomap::LaneKey{spec_.part_id, progress_.lane - 1};
+  if (spec_.guide == FirstLaneGuide::kMapNodes && spec_.border_lane) return spec_.border_lane;
+  return std::nullopt;
+}
+
+void MeanderPart::StartLane(const control::Lane& line) {
+  line_ = line;
+  lanes_.push_back({{spec_.part_id, progress_.lane}, line, {}});
+  progress_.phase = PartPhase::kLane;
+  progress_.lane_nodes = 0;
+  steering_.Reset();  // §4.2: the integrator restarts with each movement phase
+  landmarks_.ResetAlternation();
+  since_node_ = 0.0;
+  since_range_ = 0;
+  lane_limit_ = LaneLimit();
+  CaptureNode(PreviousLane().has_value());
+}
+
+double MeanderPart::LaneLimit() const {
+  double limit = spec_.max_lane_length > 0 ? spec_.max_lane_length : kInf;
+  // §10.1: a lane must not run beyond the previous lane, so that landmark nodes stay near.
+  if (const auto prev = PreviousLane()) {
+    double extent = -kInf;
+    for (int id : map_.LaneNodes(*prev)) extent = std::max(extent, line_.Along(map_.node(id).estimate.position()));
+    if (std::isfinite(extent)) limit = std::min(limit, extent);
+  }
+  return limit;
+}
+
+double MeanderPart::KOdo() const {
+  const bool wall_lane = progress_.lane == 0 && spec_.guide == FirstLaneGuide::kWall &&
+                         progress_.phase == PartPhase::kLane;
+  return wall_lane ? filter_.options().k_odo_first_lane : filter_.options().k_odo;
+}
+
+WheelOdometry MeanderPart::Move(const control::WheelCommand& command, double k_odo) {
+  const WheelOdometry odo = robot_.Step(command);
+  filter_.Predict(odo, k_odo);
+  ++progress_.cycles;
+  if (robot_.Bumped()) ++progress_.bumps;
+  ProcessPending(false);
+  estimated_path_.push_back(filter_.Estimate());
+  return odo;
+}
+
+double MeanderPart::FrontClearance(const RangeScan& scan) const {
+  // Beams within ±40° of the heading whose hit lies in the body's path: free distance ahead of
+  // the front of the body.
+  double clearance = kInf;
+  for (const RangeReading& r : scan.readings) {
+    const double b = WrapAngle(r.bearing);
+    if (!r.hit || std::abs(b) > DegToRad(40.0)) continue;
+    if (r.range * std::abs(std::sin(b)) > geometry_.radius() + 0.02) continue;
+    clearance = std::min(clearance, r.range * std::cos(b) - geometry_.radius());
+  }
+  return clearance;
+}
+
+RangeScan MeanderPart::WallSideBeams(const RangeScan& scan) const {
+  // §3.4: the (two) beams on the wall side, roughly perpendicular to the lane.
+  RangeScan out;
+  out.stamp = scan.stamp;
+  for (const RangeReading& r : scan.readings) {
+    const double b = WrapAngle(r.bearing);
+    const bool left = b > 0;
+    if (left != (wall_side_ == Side::kLeft)) continue;
+    if (std::abs(std::sin(b)) < std::sin(DegToRad(45.0))) continue;
+    out.readings.push_back(r);
+  }
+  return out;
+}
+
+bool MeanderPart::DriveLane() {
+  const Pose2 est = filter_.Estimate();
+  const double tolerance = 0.5 * options_.node_distance;
+  if (FrontClearance(robot_.ReadRanges()) < options_.front_stop || line_.Along(est.position()) > lane_limit_ + tolerance) {
+    FinishLane();
+    return false;
+  }
+  const WheelOdometry odo = Move(steering_.FollowLane(line_, est, robot_.CycleTime()), KOdo());
+  if (robot_.Bumped()) {
+    FinishLane();
+    return true;
+  }
+  since_node_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+  if (options_.corrections && progress_.lane == 0 && spec_.guide == FirstLaneGuide::kWall &&
+      ++since_range_ >= filter_.options().range_correction_interval) {
+    since_range_ = 0;
+    filter_.CorrectRange(WallSideBeams(robot_.ReadRanges()), wall_, filter_.step());
+  }
+  if (since_node_ >= options_.node_distance - 1e-9) {
+    since_node_ -= options_.node_distance;
+    CaptureNode(PreviousLane().has_value());
+    const double along = line_.Along(filter_.Estimate().position());
+    if (progress_.lane_nodes >= options_.max_snapshots || along + options_.node_distance > lane_limit_ + tolerance)
+      FinishLane();
+  }
+  return true;
+}
+
+void MeanderPart::CaptureNode(bool correct) {
+  PendingCorrection p;
+  p.capture = filter_.step();
+  p.add_node = true;
+  p.lane_index = lanes_.size() - 1;
+  p.node.part_id = spec_.part_id;
+  p.node.lane_id = progress_.lane;
+  p.node.view = robot_.CaptureView();
+  p.node.ranges = robot_.ReadRanges();
+  p.node.stamp = p.node.view.stamp;
+  const auto prev = PreviousLane();
+  if (correct && options_.corrections && prev) {
+    const Pose2 est = filter_.Estimate();
+    for (const topomap::LandmarkChoice& c : landmarks_.OnLane(map_, *prev, est)) {
+      const topomap::MapNode& lm = map_.node(c.node_id);
+      p.measurements.push_back(homing_.Home(lm.view, p.node.view, Predict(lm.estimate, est)));
+      p.landmark_ids.push_back(c.node_id);
+      p.cue = c.cue;
+      ++progress_.homing_calls;
+    }
+  }
+  ++progress_.lane_nodes;
+  pending_.push_back(std::move(p));
+  ProcessPending(false);
+}
+
+void MeanderPart::CompassCorrection() {
+  if (!options_.corrections || lanes_.empty()) return;
+  const topomap::LaneKey finished = lanes_.back().key;
+  const auto choices = landmarks_.InTurn(map_, finished);
+  if (choices.empty()) return;
+  PendingCorrection p;
+  p.capture = filter_.step();
+  const homing::View view = robot_.CaptureView();
+  const Pose2 est = filter_.Estimate();
+  for (const topomap::LandmarkChoice& c : choices) {
+    const topomap::MapNode& lm = map_.node(c.node_id);
+    p.measurements.push_back(homing_.Home(lm.view, view, Predict(lm.estimate, est)));
+    p.landmark_ids.push_back(c.node_id);
+    p.cue = c.cue;
+    ++progress_.homing_calls;
+  }
+  pending_.push_back(std::move(p));
+  ProcessPending(false);
+}
+
+void MeanderPart::ProcessPending(bool flush) {
+  const int delay = filter_.options().delay_steps;
+  size_t applied = 0;
+  for (PendingCorrection& p : pending_) {
+    if (!flush && filter_.step() - p.capture < delay) break;  // in capture order: later ones wait too
+    if (!p.measurements.empty()) {
+      std::vector<localization::LandmarkMeasurement> ms;
+      for (size_t i = 0; i < p.measurements.size(); ++i)
+        ms.push_back({p.measurements[i], &map_.node(p.landmark_ids[i]).cloud, p.cue});
+      filter_.CorrectHoming(ms, p.capture);
+    }
+    if (p.add_node) {
+      p.node.cloud = filter_.CloudAt(p.capture);
+      p.node.estimate = p.node.cloud.Estimate();
+      const int id = map_.AddNode(std::move(p.node));
+      lanes_[p.lane_index].node_ids.push_back(id);
+      ++progress_.nodes;
+    }
+    ++applied;
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(applied));
+}
+
+void MeanderPart::FinishLane() {
+  ++progress_.lanes_done;
+  if (progress_.lane_nodes < 2) {
+    Finish(PartEnd::kNoSpace);  // the lane did not fit
+    return;
+  }
+  if (progress_.lanes_done >= options_.max_lanes) {
+    Finish(PartEnd::kMaxLanes);
+    return;
+  }
+  target_heading_ = WrapAngle(line_.angle + SideSign(side_) * kPi / 2);
+  since_compass_ = 0.0;
+  progress_.phase = PartPhase::kTurnToSwitch;
+}
+
+bool MeanderPart::Turn() {
+  const Pose2 est = filter_.Estimate();
+  if (std::abs(AngleDiff(target_heading_, est.theta)) < options_.turn_tolerance) {
+    if (progress_.phase == PartPhase::kTurnToSwitch) {
+      AfterTurnToSwitch();
+    } else {
+      ++progress_.lane;
+      StartLane(next_line_);
+    }
+    return false;
+  }
+  const WheelOdometry odo = Move(control::TurnOnSpot(target_heading_, est, controller_options_.turn_speed,
+                                                     geometry_.half_axle, robot_.CycleTime()),
+                                 KOdo());
+  since_compass_ += 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));
+  if (since_compass_ >= options_.turn_correction_distance - 1e-9) {
+    since_compass_ = 0.0;
+    CompassCorrection();
+  }
+  return true;
+}
+
+void MeanderPart::AfterTurnToSwitch() {
+  // Facing the side of the next lane: it fits when the body, one lane distance further, still
+  // keeps side_clearance from whatever the front beams see.
+  if (FrontClearance(robot_.ReadRanges()) < options_.lane_distance + options_.side_clearance) {
+    Finish(PartEnd::kNoSpace);
+    return;
+  }
+  // Every lane is a parallel of lane 0 (not of the previous lane as driven), so that the ideal
+  // geometry does not drift from lane to lane; only the belief can.
+  const int next = progress_.lane + 1;
+  next_line_ = lanes_.front().line.Parallel(SideSign(side_) * next * options_.lane_distance, next % 2 == 1,
+                                            filter_.Estimate().position());
+  steering_.Reset();
+  progress_.phase = PartPhase::kSwitch;
+}
+
+bool MeanderPart::Switch() {
+  const Pose2 est = filter_.Estimate();
+  const Eigen::Vector2d dir(std::cos(target_heading_), std::sin(target_heading_));
+  if (dir.dot(next_line_.start - est.position()) <= 0.0) {
+    target_heading_ = next_line_.angle;
+    since_compass_ = 0.0;
+    progress_.phase = PartPhase::kTurnToLane;
+    return false;
+  }
+  const WheelOdometry odo = Move(steering_.FollowHeading(target_heading_, est, robot_.CycleTime()), KOdo());
+  if (robot_.Bumped()) {
+    Finish(PartEnd::kBlocked);
+    return true;
+  }
+  since_compass_ += 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));
+  if (since_compass_ >= options_.turn_correction_distance - 1e-9) {
+    since_compass_ = 0.0;
+    CompassCorrection();
+  }
+  return true;
+}
+
+void MeanderPart::Finish(PartEnd why) {
+  ProcessPending(true);
+  end_ = why;
+  progress_.phase = PartPhase::kDone;
+}
+
+}  // namespace meander::meander
