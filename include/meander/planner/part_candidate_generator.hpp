@@ -1,0 +1,68 @@
+#pragma once
+// Where the next adjoining meander part can begin (paper §10.1): "the starting point of the first
+// lane is always located at a given distance (usually corresponding to the width of the suction
+// port) from an existing map node ... The first lane of the next part is always chosen such that
+// it runs adjacent to an existing part, often with lanes running perpendicular to those of the
+// predecessor part, such that landmark views at the border of the previous part can be used for
+// the position correction step".
+//
+// For every finished part and each of its four borders (past the last lane, before the first
+// lane, and across the two rows of lane ends) the generator lays a straight line at the lane
+// distance outside the outermost border nodes, keeps the stretches where the robot fits over
+// known-free cells and that do not run beyond the border nodes, and makes two candidates of each
+// stretch (driven either way; later lanes step away from the part). For each it predicts the part
+// on the belief map — lane k+1 starts where lane k ended and is never longer than lane k (§10.1)
+// — and the uncleaned floor it would sweep. Scoring is the PartObjective's job, not this one's.
+
+#include <vector>
+
+#include "meander/occupancy/grid_2d.hpp"
+#include "meander/occupancy/port_coverage.hpp"
+#include "meander/planner/footprint_checker.hpp"
+#include "meander/planner/part_candidate.hpp"
+
+namespace meander::planner {
+
+struct PartCandidateOptions {
+  double lane_distance = 0.3;     // [m] distance between lanes and from the border nodes (§4.1, §10.1)
+  double port_width = 0.3;        // [m] suction port (DESIGN.md §5)
+  double lane_margin = 0.02;      // [m] clearance beyond the body a lane needs on the belief map
+  double min_lane_length = 0.6;   // [m] shorter stretches give no candidate
+  double border_tolerance = 0.15;  // [m] how far a first lane may reach past the outermost border node
+  double end_group_tolerance = 0.15;  // [m] lane ends further apart (across the border) start a new group
+  int max_predicted_lanes = 40;   // lanes predicted per candidate
+  double unknown_weight = 0.5;    // gain weight of uncleaned cells no beam has seen yet
+
+  template <class V>
+  void Visit(V& v) {
+    v("lane_distance", lane_distance, 0.05, 2.0, "lane distance and first-lane offset from border nodes [m] (§4.1, §10.1: 0.3)");
+    v("port_width", port_width, 0.05, 2.0, "suction port width for the gain estimate [m] (DESIGN.md §5: 0.3)");
+    v("lane_margin", lane_margin, 0.0, 0.5, "clearance beyond the body a candidate lane needs [m] (0.02)");
+    v("min_lane_length", min_lane_length, 0.1, 10.0, "shortest first lane of a candidate [m] (0.6)");
+    v("border_tolerance", border_tolerance, 0.0, 1.0, "reach of a first lane past the outermost border node [m] (0.15)");
+    v("end_group_tolerance", end_group_tolerance, 0.01, 2.0, "lane ends this far apart across the border form separate borders [m] (0.15)");
+    v("max_predicted_lanes", max_predicted_lanes, 1, 1000, "lanes predicted per candidate (40)");
+    v("unknown_weight", unknown_weight, 0.0, 1.0, "gain weight of unseen uncleaned cells (0.5)");
+  }
+};
+
+// Everything the generator reads: the robot's own maps.
+struct PlanningView {
+  const occupancy::OccupancyGrid2D* belief = nullptr;   // range-sensor occupancy, 2-D view
+  const FootprintChecker* checker = nullptr;            // over *belief, the robot's radius
+  const occupancy::PortCoverage* cleaned = nullptr;     // port at the estimated poses
+  std::vector<PlannerPart> parts;                       // the parts done so far
+};
+
+class PartCandidateGenerator {
+ public:
+  explicit PartCandidateGenerator(const PartCandidateOptions& options = {});
+  // Candidates in a fixed order (part, border, stretch, direction); gain filled in.
+  std::vector<PartCandidate> Generate(const PlanningView& view) const;
+  const PartCandidateOptions& options() const { return options_; }
+
+ private:
+  PartCandidateOptions options_;
+};
+
+}  // namespace meander::planner

@@ -1,0 +1,49 @@
+#pragma once
+// What the choice of the next part optimises (STYLE.md: OMPL's OptimizationObjective split; issue 5:
+// "write the scoring as a small objective of its own, so that it can be compared and replaced").
+// Paper §10.1: "planning considers the length of the first lane and the distance from the current
+// location to the starting point of the first lane"; §10.4: the planner should keep the
+// transition movements small.
+
+#include <memory>
+
+#include "meander/planner/part_candidate.hpp"
+
+namespace meander::planner {
+
+class PartObjective {
+ public:
+  virtual ~PartObjective() = default;
+  // Higher is better. transit_length [m]: the robot's path to the candidate's start.
+  virtual double Score(const PartCandidate& candidate, double transit_length) const = 0;
+  // Whether the candidate is worth a part at all (the run ends when none is).
+  virtual bool Worthwhile(const PartCandidate& candidate) const = 0;
+};
+
+struct AreaVsTransitOptions {
+  // [m^2 per m] cost of one metre of transit in cleaned-area units: the port width, because at
+  // the same speed one metre of transit could have cleaned w_port x 1 m (DESIGN.md §5: 0.3).
+  double transit_weight = 0.3;
+  double min_gain = 0.3;  // [m^2] a candidate gaining less ends the run (issue 5: "a set minimum area")
+
+  template <class V>
+  void Visit(V& v) {
+    v("transit_weight", transit_weight, 0.0, 100.0, "cleaned-area cost of 1 m of transit [m^2/m] (port width 0.3)");
+    v("min_gain", min_gain, 0.0, 1000.0, "smallest uncleaned area worth a new part [m^2] (0.3)");
+  }
+};
+
+// score = gain - transit_weight * transit_length: the net area, in m^2.
+class AreaVsTransitObjective : public PartObjective {
+ public:
+  explicit AreaVsTransitObjective(const AreaVsTransitOptions& options = {}) : options_(options) {}
+  double Score(const PartCandidate& c, double transit_length) const override {
+    return c.gain_m2 - options_.transit_weight * transit_length;
+  }
+  bool Worthwhile(const PartCandidate& c) const override { return c.gain_m2 >= options_.min_gain; }
+
+ private:
+  AreaVsTransitOptions options_;
+};
+
+}  // namespace meander::planner

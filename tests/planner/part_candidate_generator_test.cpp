@@ -1,0 +1,175 @@
+#include "meander/planner/part_candidate_generator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "meander/core/angles.hpp"
+#include "meander/planner/part_ranking.hpp"
+#include "testing/belief_maps.hpp"
+
+namespace meander::planner {
+namespace {
+
+using occupancy::CellState;
+using testing::AddRoom;
+using testing::DiskOverKnownFree;
+using testing::MakeBelief;
+
+constexpr double kRadius = 0.165;
+
+// A part of meander lanes at y = y0, y0 + 0.3, ... from x0 to x1, driven back and forth, nodes
+// every 0.1 m; its port coverage (estimated = true here) goes into `cleaned`.
+PlannerPart MakePart(int part_id, double x0, double x1, double y0, int lanes, occupancy::PortCoverage& cleaned,
+                     int* next_id) {
+  PlannerPart part;
+  part.part_id = part_id;
+  for (int k = 0; k < lanes; ++k) {
+    PlannerLane lane;
+    lane.lane_id = k;
+    const double y = y0 + 0.3 * k;
+    const bool forward = k % 2 == 0;
+    const int n = int(std::round((x1 - x0) / 0.1));
+    for (int i = 0; i <= n; ++i) {
+      const double x = forward ? x0 + 0.1 * i : x1 - 0.1 * i;
+      lane.nodes.push_back({(*next_id)++, {x, y}});
+    }
+    for (int i = 0; i <= 10 * n; ++i) {
+      const double x = forward ? x0 + 0.01 * i : x1 - 0.01 * i;
+      cleaned.AddPose({x, y, forward ? 0.0 : kPi});
+    }
+    cleaned.Break();
+    part.lanes.push_back(lane);
+  }
+  return part;
+}
+
+struct Scene {
+  occupancy::OccupancyGrid2D belief;
+  std::unique_ptr<FootprintChecker> checker;
+  std::unique_ptr<occupancy::PortCoverage> cleaned;
+  PlanningView view;
+};
+
+// A 6 m x 4 m room, all known free, one cleaned part of 4 lanes (y 1.35 .. 2.25, x 1.5 .. 4.5).
+Scene RoomWithOnePart() {
+  Scene s;
+  s.belief = MakeBelief(-0.5, -0.5, 6.5, 4.5, 0.05, CellState::kUnknown);
+  AddRoom(s.belief, {0.0, 0.0}, {6.0, 4.0});
+  s.checker = std::make_unique<FootprintChecker>(s.belief, kRadius);
+  s.cleaned = std::make_unique<occupancy::PortCoverage>(s.belief.geometry, 0.3);
+  int id = 0;
+  s.view.parts.push_back(MakePart(0, 1.5, 4.5, 1.35, 4, *s.cleaned, &id));
+  s.view.belief = &s.belief;
+  s.view.checker = s.checker.get();
+  s.view.cleaned = s.cleaned.get();
+  return s;
+}
+
+TEST(PartCandidateGenerator, RoomWithOneCleanedPartYieldsACandidateAlongEachUncleanedBorder) {
+  const Scene s = RoomWithOnePart();
+  const auto cands = PartCandidateGenerator().Generate(s.view);
+  std::map<BorderKind, std::vector<PartCandidate>> by_border;
+  for (const auto& c : cands) by_border[c.border].push_back(c);
+  ASSERT_EQ(by_border.size(), 4u);
+  for (const auto& [kind, list] : by_border) {
+    ASSERT_EQ(list.size(), 2u) << ToString(kind);  // one stretch, driven either way
+    for (const auto& c : list) {
+      EXPECT_GT(c.gain_m2, 1.0) << c;
+      EXPECT_TRUE(DiskOverKnownFree(s.belief, c.start.position(), kRadius)) << c;
+      EXPECT_FALSE(c.border_node_ids.empty()) << c;
+      EXPECT_GE(c.first_lane_length, 0.6) << c;
+    }
+  }
+  // Past the last lane (y = 2.25): the first lane runs at y = 2.55, along x, lanes step to +y.
+  for (const auto& c : by_border[BorderKind::kBeyondLastLane]) {
+    EXPECT_NEAR(c.start.y, 2.55, 1e-9);
+    EXPECT_NEAR(std::abs(std::cos(c.start.theta)), 1.0, 1e-9);
+    EXPECT_NEAR(c.first_lane_length, 3.3, 0.06);  // 3 m of border nodes + 0.15 m each side
+    EXPECT_EQ(c.border_lane_id, 3);
+    EXPECT_EQ(c.border_node_ids.size(), 31u);
+    const double left_y = -std::sin(c.start.theta) * 0 + std::cos(c.start.theta);  // y of the left normal
+    EXPECT_GT(c.side * left_y, 0.0) << c;  // further lanes toward +y
+    // The predicted part fills the room above: lanes at 2.55 .. 3.75 would fit the body (5), the
+    // conservative clearance (one cell diagonal) may drop the last one.
+    EXPECT_GE(c.predicted_lanes.size(), 4u) << c;
+    EXPECT_LE(c.predicted_lanes.size(), 5u) << c;
+  }
+  // Before the first lane (y = 1.35): at y = 1.05.
+  for (const auto& c : by_border[BorderKind::kBeforeFirstLane]) EXPECT_NEAR(c.start.y, 1.05, 1e-9);
+  // Across the lane ends: lanes perpendicular to the part's, at x = 1.2 and x = 4.8.
+  for (const auto& c : by_border[BorderKind::kLaneStarts]) {
+    EXPECT_NEAR(c.start.x, 1.2, 1e-9);
+    EXPECT_NEAR(std::abs(std::sin(c.start.theta)), 1.0, 1e-9);
+    EXPECT_EQ(c.border_node_ids.size(), 4u);  // one end node per lane
+    EXPECT_FALSE(c.border_lane_id.has_value());
+  }
+  for (const auto& c : by_border[BorderKind::kLaneEnds]) EXPECT_NEAR(c.start.x, 4.8, 1e-9);
+}
+
+TEST(PartCandidateGenerator, PredictedLanesAreNeverLongerThanTheLaneBefore) {
+  Scene s = RoomWithOnePart();
+  // An obstacle box above the part's right half shortens the later lanes.
+  testing::SetRect(s.belief, {3.5, 3.2}, {4.2, 3.6}, CellState::kOccupied);
+  s.checker = std::make_unique<FootprintChecker>(s.belief, kRadius);
+  s.view.checker = s.checker.get();
+  const auto cands = PartCandidateGenerator().Generate(s.view);
+  ASSERT_FALSE(cands.empty());
+  for (const auto& c : cands) {
+    for (size_t k = 1; k < c.predicted_lanes.size(); ++k) {
+      const double prev = (c.predicted_lanes[k - 1].second - c.predicted_lanes[k - 1].first).norm();
+      const double cur = (c.predicted_lanes[k].second - c.predicted_lanes[k].first).norm();
+      EXPECT_LE(cur, prev + 1e-9) << c << " lane " << k;
+      // Lane k starts where lane k-1 ended (one lane distance across).
+      EXPECT_NEAR((c.predicted_lanes[k].first - c.predicted_lanes[k - 1].second).norm(), 0.3, 1e-9);
+    }
+  }
+}
+
+TEST(PartCandidateGenerator, BordersAgainstWallsGiveNoCandidate) {
+  Scene s;
+  s.belief = MakeBelief(-0.5, -0.5, 3.5, 2.5, 0.05, CellState::kUnknown);
+  AddRoom(s.belief, {0.0, 0.0}, {3.0, 1.8});
+  s.checker = std::make_unique<FootprintChecker>(s.belief, kRadius);
+  s.cleaned = std::make_unique<occupancy::PortCoverage>(s.belief.geometry, 0.3);
+  int id = 0;
+  // Lanes y = 0.2 .. 1.7 from x = 0.2 to 2.8: the whole room.
+  s.view.parts.push_back(MakePart(0, 0.2, 2.8, 0.2, 6, *s.cleaned, &id));
+  s.view.belief = &s.belief;
+  s.view.checker = s.checker.get();
+  s.view.cleaned = s.cleaned.get();
+  const auto cands = PartCandidateGenerator().Generate(s.view);
+  EXPECT_TRUE(cands.empty()) << cands.size() << " candidates, first " << (cands.empty() ? PartCandidate{} : cands[0]);
+  const TransitCostMap costs(*s.checker, {2.8, 1.7}, 0.04);
+  EXPECT_TRUE(RankCandidates(cands, costs, AreaVsTransitObjective()).empty());
+}
+
+TEST(PartRanking, NearerOfEqualCandidatesWinsAndSmallGainsAreDropped) {
+  const Scene s = RoomWithOnePart();
+  const auto cands = PartCandidateGenerator().Generate(s.view);
+  // The robot stands at the end of the part's last lane (x = 1.5, y = 2.25).
+  const TransitCostMap costs(*s.checker, {1.5, 2.25}, 0.04);
+  const auto ranked = RankCandidates(cands, costs, AreaVsTransitObjective());
+  ASSERT_EQ(ranked.size(), cands.size());
+  for (size_t i = 1; i < ranked.size(); ++i) EXPECT_GE(ranked[i - 1].score, ranked[i].score);
+  for (const auto& r : ranked) {
+    EXPECT_NEAR(r.score, r.candidate.gain_m2 - 0.3 * r.transit_estimate, 1e-9);
+    EXPECT_GE(r.transit_estimate, (r.candidate.start.position() - Eigen::Vector2d(1.5, 2.25)).norm() - 1e-6);
+  }
+  AreaVsTransitOptions strict;
+  strict.min_gain = 1e6;
+  EXPECT_TRUE(RankCandidates(cands, costs, AreaVsTransitObjective(strict)).empty());
+  // Between the two directions of the beyond-last-lane stretch, the one starting near the robot
+  // (x = 1.35) ranks first.
+  const RankedCandidate* first = nullptr;
+  for (const auto& r : ranked)
+    if (r.candidate.border == BorderKind::kBeyondLastLane) {
+      first = &r;
+      break;
+    }
+  ASSERT_NE(first, nullptr);
+  EXPECT_NEAR(first->candidate.start.x, 1.35, 1e-9);
+}
+
+}  // namespace
+}  // namespace meander::planner
