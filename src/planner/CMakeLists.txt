@@ -3,5 +3,5 @@
 file(GLOB MEANDER_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 meander_add_module(planner
   SOURCES ${MEANDER_PLANNER_SOURCES}
-  PUBLIC_DEPS meander::core meander::occupancy
+  PUBLIC_DEPS meander::core meander::occupancy meander::control
   PRIVATE_DEPS meander::ompl)
