@@ -3,3 +3,5 @@ meander_add_module(localization
   SOURCES particle_cloud.cpp odometry_model.cpp homing_correction.cpp range_correction.cpp
           resampling.cpp particle_filter.cpp
   PUBLIC_DEPS meander::core)
+# No errno from sqrt/exp in the inner loops: lets the compiler vectorise them (results unchanged).
+target_compile_options(meander_localization PRIVATE -fno-math-errno)

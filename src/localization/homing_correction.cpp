@@ -1,5 +1,7 @@
 #include "meander/localization/homing_correction.hpp"
 
+#include "meander/localization/internal/fast_exp.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -7,58 +9,118 @@
 namespace meander::localization {
 namespace {
 
-// The landmark cloud in structure-of-arrays form with the per-particle trigonometry done once:
-// the inner loop over (i, j) then needs only multiply-adds, one square root and one exp.
-struct LandmarkArrays {
-  std::vector<double> x, y, kcos, ksin;  // position; κ_C cos θ_j, κ_C sin θ_j
+// The O(M²) part of one landmark, on plain arrays: the per-particle trigonometry is done once
+// outside, so that the inner loop over (i, j) needs only multiply-adds, one square root, one
+// division and one (vectorised) exp.
+struct KernelArgs {
+  size_t m = 0, n = 0;                      // current particles i, landmark particles j
+  const double *px, *py, *ca, *sa, *kcf, *ksf;  // per i: position; cos/sin(θ_i + θ_C); κ_H cos/sin(θ_i + θ_H)
+  const double *lx, *ly, *lkc, *lks;          // per j: position; κ_C cos/sin θ_j
+  double* s;                                  // n scratch values
+  double* log_sum;                            // out, per i: log Σ_j p_ij
+  double bound;                               // upper bound of the exponents, see below
+  bool use_bound;
 };
 
 template <bool kUseHome, bool kUseCompass>
-void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landmark,
-                       const homing::HomingMeasurement& m, double kappa_home,
-                       double kappa_compass, std::span<double> log_weights) {
-  const size_t n = static_cast<size_t>(landmark.size());
-  LandmarkArrays l;
-  l.x.resize(n);
-  l.y.resize(n);
-  l.kcos.resize(n);
-  l.ksin.resize(n);
-  for (size_t j = 0; j < n; ++j) {
-    const Particle& p = landmark[static_cast<int>(j)];
-    l.x[j] = p.x;
-    l.y[j] = p.y;
-    l.kcos[j] = kappa_compass * std::cos(p.theta);
-    l.ksin[j] = kappa_compass * std::sin(p.theta);
-  }
-  std::vector<double> s(n);
-  const std::span<const Particle> cur = current.particles();
-  for (size_t i = 0; i < cur.size(); ++i) {
-    const Particle& p = cur[i];
-    // cos Δ_C = cos((θ_i + θ_C) − θ_j) = cos a cos θ_j + sin a sin θ_j.
-    const double a = p.theta + m.compass;
-    const double ca = std::cos(a), sa = std::sin(a);
-    // cos Δ_H = cos((θ_i + θ_H) − β_ij) = (cos f, sin f) · (Δx, Δy) / |(Δx, Δy)|: footnote 3.
-    const double f = p.theta + m.home_angle;
-    const double kcf = kappa_home * std::cos(f), ksf = kappa_home * std::sin(f);
-    double smax = -HUGE_VAL;
-    for (size_t j = 0; j < n; ++j) {
+[[gnu::always_inline]] inline void Kernel(const KernelArgs& a) {
+  double* sv = a.s;
+  for (size_t i = 0; i < a.m; ++i) {
+    const double px = a.px[i], py = a.py[i], ca = a.ca[i], sa = a.sa[i];
+    const double kcf = a.kcf[i], ksf = a.ksf[i];
+    for (size_t j = 0; j < a.n; ++j) {
       double v = 0.0;
-      if constexpr (kUseCompass) v += ca * l.kcos[j] + sa * l.ksin[j];
+      // κ_C cos Δ_C = κ_C cos((θ_i + θ_C) − θ_j) = cos a · κ_C cos θ_j + sin a · κ_C sin θ_j.
+      if constexpr (kUseCompass) v += ca * a.lkc[j] + sa * a.lks[j];
       if constexpr (kUseHome) {
-        const double dx = l.x[j] - p.x, dy = l.y[j] - p.y;
+        // κ_H cos Δ_H = κ_H (cos f, sin f) · (Δx, Δy) / |(Δx, Δy)|, f = θ_i + θ_H: the paper's
+        // footnote 3 (a square root instead of atan2 in the inner loop).
+        const double dx = a.lx[j] - px, dy = a.ly[j] - py;
         const double r2 = dx * dx + dy * dy;
         // A landmark particle on top of the current one gives no direction: cos Δ_H = 0.
         const double inv = r2 > 0.0 ? 1.0 / std::sqrt(r2) : 0.0;
         v += (kcf * dx + ksf * dy) * inv;
       }
-      s[j] = v;
-      smax = std::max(smax, v);
+      sv[j] = v;
     }
-    // log Σ_j exp(s_j) by log-sum-exp: with κ = 100 the terms reach e^200.
-    double sum = 0.0;
-    for (size_t j = 0; j < n; ++j) sum += std::exp(s[j] - smax);
-    log_weights[i] += smax + std::log(sum);
+    // log Σ_j exp(s_j) = shift + log Σ_j exp(s_j − shift). The shift is the bound κ_H + κ_C
+    // (both cosines <= 1), so that one pass suffices and s_j − shift ∈ [−2 bound, 0]; when
+    // 2 bound would leave FastExp's range the row maximum is used, with std::exp.
+    double shift = a.bound;
+    if (a.use_bound) {
+      for (size_t j = 0; j < a.n; ++j) sv[j] = internal::FastExpNonPositive(sv[j] - shift);
+    } else {
+      shift = -HUGE_VAL;
+      for (size_t j = 0; j < a.n; ++j) shift = std::max(shift, sv[j]);
+      for (size_t j = 0; j < a.n; ++j) sv[j] = std::exp(sv[j] - shift);
+    }
+    // Four partial sums in a fixed order: vectorisable and still deterministic (a reassociated
+    // reduction would depend on the vector width).
+    double acc[4] = {0.0, 0.0, 0.0, 0.0};
+    size_t j = 0;
+    for (; j + 4 <= a.n; j += 4) {
+      acc[0] += sv[j];
+      acc[1] += sv[j + 1];
+      acc[2] += sv[j + 2];
+      acc[3] += sv[j + 3];
+    }
+    for (; j < a.n; ++j) acc[0] += sv[j];
+    a.log_sum[i] = shift + std::log((acc[0] + acc[1]) + (acc[2] + acc[3]));
   }
+}
+
+// One AVX2 clone besides the baseline, picked at load time. Only wider vectors, no FMA (and ISO
+// C++ mode keeps contraction off), so both clones give bit-identical results: runs stay
+// reproducible across machines.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void RunKernel(const KernelArgs& a, HomingCue cue) {
+  switch (cue) {
+    case HomingCue::kCompass: Kernel<false, true>(a); break;
+    case HomingCue::kHomeVector: Kernel<true, false>(a); break;
+    case HomingCue::kBoth: Kernel<true, true>(a); break;
+  }
+}
+
+void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landmark,
+                       const homing::HomingMeasurement& meas, HomingCue cue, double kappa_home,
+                       double kappa_compass, std::span<double> log_weights) {
+  const size_t m = static_cast<size_t>(current.size()), n = static_cast<size_t>(landmark.size());
+  // One allocation for all arrays: 6 per current particle, 4 per landmark particle, scratch, out.
+  std::vector<double> buf(7 * m + 5 * n);
+  double* b = buf.data();
+  KernelArgs a;
+  a.m = m;
+  a.n = n;
+  double *px = b, *py = b + m, *ca = b + 2 * m, *sa = b + 3 * m, *kcf = b + 4 * m, *ksf = b + 5 * m;
+  double* out = b + 6 * m;
+  double *lx = b + 7 * m, *ly = lx + n, *lkc = lx + 2 * n, *lks = lx + 3 * n, *scratch = lx + 4 * n;
+  for (size_t i = 0; i < m; ++i) {
+    const Particle& p = current[static_cast<int>(i)];
+    px[i] = p.x;
+    py[i] = p.y;
+    ca[i] = std::cos(p.theta + meas.compass);
+    sa[i] = std::sin(p.theta + meas.compass);
+    kcf[i] = kappa_home * std::cos(p.theta + meas.home_angle);
+    ksf[i] = kappa_home * std::sin(p.theta + meas.home_angle);
+  }
+  for (size_t j = 0; j < n; ++j) {
+    const Particle& p = landmark[static_cast<int>(j)];
+    lx[j] = p.x;
+    ly[j] = p.y;
+    lkc[j] = kappa_compass * std::cos(p.theta);
+    lks[j] = kappa_compass * std::sin(p.theta);
+  }
+  a.px = px; a.py = py; a.ca = ca; a.sa = sa; a.kcf = kcf; a.ksf = ksf;
+  a.lx = lx; a.ly = ly; a.lkc = lkc; a.lks = lks;
+  a.s = scratch;
+  a.log_sum = out;
+  a.bound = (cue != HomingCue::kCompass ? kappa_home : 0.0) +
+            (cue != HomingCue::kHomeVector ? kappa_compass : 0.0);
+  a.use_bound = 2.0 * a.bound <= 700.0;
+  RunKernel(a, cue);
+  for (size_t i = 0; i < m; ++i) log_weights[i] += out[i];
 }
 
 }  // namespace
@@ -67,20 +129,8 @@ void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement
                          double kappa_home, double kappa_compass, std::span<double> log_weights) {
   assert(log_weights.size() == static_cast<size_t>(current.size()));
   if (!m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) return;
-  switch (m.cue) {
-    case HomingCue::kCompass:
-      AddLogWeightsImpl<false, true>(current, *m.landmark, m.measurement, kappa_home,
-                                     kappa_compass, log_weights);
-      break;
-    case HomingCue::kHomeVector:
-      AddLogWeightsImpl<true, false>(current, *m.landmark, m.measurement, kappa_home,
-                                     kappa_compass, log_weights);
-      break;
-    case HomingCue::kBoth:
-      AddLogWeightsImpl<true, true>(current, *m.landmark, m.measurement, kappa_home,
-                                    kappa_compass, log_weights);
-      break;
-  }
+  AddLogWeightsImpl(current, *m.landmark, m.measurement, m.cue, kappa_home, kappa_compass,
+                    log_weights);
 }
 
 std::vector<double> HomingLogWeights(const ParticleCloud& current,

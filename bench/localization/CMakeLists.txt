@@ -1,0 +1,1 @@
+meander_add_benchmark(localization_bench SOURCES particle_filter_bench.cpp LIBS meander::localization)

@@ -1,0 +1,108 @@
+// Particle filter costs (paper §3): one homing correction step (3 landmarks × 100 × 100
+// particles, the §8.2 superposition regime; the target is ≤ 0.2 ms on one core), its
+// parts, and one prediction step. Seeded synthetic clouds in the paper's lane geometry.
+//
+//   build-*/bench/localization/localization_bench --benchmark_repetitions=5
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "meander/core/angles.hpp"
+#include "meander/core/random.hpp"
+#include "meander/localization/homing_correction.hpp"
+#include "meander/localization/odometry_model.hpp"
+#include "meander/localization/particle_filter.hpp"
+#include "meander/localization/resampling.hpp"
+
+namespace meander::localization {
+namespace {
+
+ParticleCloud Cloud(const Pose2& mean, double sd, int n, Rng& rng) {
+  std::vector<Particle> ps;
+  for (int i = 0; i < n; ++i)
+    ps.push_back({mean.x + sd * rng.Normal(), mean.y + sd * rng.Normal(),
+                  WrapAngle(mean.theta + 0.5 * sd * rng.Normal()), 1.0 / n});
+  return ParticleCloud(std::move(ps));
+}
+
+struct Scene {
+  ParticleCloud current;
+  std::vector<ParticleCloud> landmarks;
+  std::vector<LandmarkMeasurement> measurements;
+  explicit Scene(int m) {
+    Rng rng(1);
+    current = Cloud({1.0, 0.0, 0.0}, 0.03, m, rng);
+    for (double x : {0.7, 1.0, 1.3}) landmarks.push_back(Cloud({x, 0.3, kPi}, 0.03, m, rng));
+    for (const ParticleCloud& l : landmarks) {
+      const Pose2 e = l.Estimate();
+      homing::HomingMeasurement h{true, std::atan2(e.y, e.x - 1.0), kPi, 0.0};
+      measurements.push_back({h, &l, HomingCue::kBoth});
+    }
+  }
+};
+
+// The weights alone (eqs. 6, 7).
+void BM_HomingLogWeights(benchmark::State& state) {
+  const Scene s(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    std::vector<double> lw = HomingLogWeights(s.current, s.measurements, 100.0, 100.0);
+    benchmark::DoNotOptimize(lw.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 3 * state.range(0) * state.range(0));
+}
+BENCHMARK(BM_HomingLogWeights)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+// A whole correction step as the filter runs it: weights, normalisation, resampling, plus the
+// filter's bookkeeping (the landmark clouds are copied into the history for §3.6).
+void BM_FilterCorrectHoming3x100x100(benchmark::State& state) {
+  const Scene s(100);
+  ParticleFilterOptions o;
+  ParticleFilter f(o, RobotGeometry{}, {1.0, 0.0, 0.0}, Rng(2));
+  f.SetCloud(s.current);
+  for (auto _ : state) {
+    f.CorrectHoming(s.measurements, f.step());
+    benchmark::DoNotOptimize(&f.cloud());
+  }
+}
+BENCHMARK(BM_FilterCorrectHoming3x100x100)->Unit(benchmark::kMicrosecond);
+
+void BM_CompassOnly1x100x100(benchmark::State& state) {
+  const Scene s(100);
+  LandmarkMeasurement m = s.measurements[0];
+  m.cue = HomingCue::kCompass;
+  for (auto _ : state) {
+    std::vector<double> lw(100, 0.0);
+    AddHomingLogWeights(s.current, m, 100.0, 100.0, lw);
+    benchmark::DoNotOptimize(lw.data());
+  }
+}
+BENCHMARK(BM_CompassOnly1x100x100)->Unit(benchmark::kMicrosecond);
+
+// One prediction step of the filter (draws 2M normals, moves M particles, stores the history).
+void BM_FilterPredict(benchmark::State& state) {
+  ParticleFilterOptions o;
+  ParticleFilter f(o, RobotGeometry{}, {0.0, 0.0, 0.0}, Rng(3));
+  for (auto _ : state) {
+    f.Predict(0.01, 0.0102, o.k_odo);
+    benchmark::DoNotOptimize(&f.cloud());
+  }
+}
+BENCHMARK(BM_FilterPredict)->Unit(benchmark::kMicrosecond);
+
+// The prediction arithmetic alone, with pre-drawn normals.
+void BM_PredictCloud(benchmark::State& state) {
+  ParticleCloud c = ParticleCloud::AtPose({0.0, 0.0, 0.0}, 100);
+  Rng rng(4);
+  std::vector<double> z(200);
+  for (double& v : z) v = rng.Normal();
+  for (auto _ : state) {
+    PredictCloud(c, 0.01, 0.0102, 0.006, 0.309, z);
+    benchmark::DoNotOptimize(c.particles().data());
+  }
+}
+BENCHMARK(BM_PredictCloud)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace meander::localization
