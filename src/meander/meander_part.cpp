@@ -290,7 +290,9 @@ void MeanderPart::FinishLane() {
     Finish(PartEnd::kMaxLanes);
     return;
   }
-  target_heading_ = WrapAngle(line_.angle + SideSign(side_) * kPi / 2);
+  // Toward the side of the part, which is fixed relative to lane 0: from the odd lanes (driven
+  // the other way) this is a right turn when lane 0's was a left one.
+  target_heading_ = WrapAngle(lanes_.front().line.angle + SideSign(side_) * kPi / 2);
   since_compass_ = 0.0;
   progress_.phase = PartPhase::kTurnToSwitch;
 }
