@@ -87,7 +87,7 @@ io::Canvas DrawFloorPlan(const FloorPlan& plan, const PlanDrawOptions& o) {
       for (int dy = 0; dy < 4; ++dy) canvas.SetPixel(10 + dx, base - 40 + dy, kText);
     canvas.TextPx(10, base - 46, "1 m", kText, 0.4);
     char title[256];
-    std::snprintf(title, sizeof(title), "%s  %.1f m x %.1f m  floor %.1f m^2  walls %.2f m", plan.name.c_str(),
+    std::snprintf(title, sizeof(title), "%s  grid %.1f m x %.1f m  floor %.1f m^2  walls %.2f m", plan.name.c_str(),
                   g.width * g.resolution, g.height * g.resolution,
                   double(CountFreeCells(plan)) * g.resolution * g.resolution, plan.wall_height);
     canvas.TextPx(10, base - 20, title, kText, 0.4);
