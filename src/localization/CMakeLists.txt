@@ -4,4 +4,6 @@ meander_add_module(localization
           resampling.cpp particle_filter.cpp
   PUBLIC_DEPS meander::core)
 # No errno from sqrt/exp in the inner loops: lets the compiler vectorise them (results unchanged).
-target_compile_options(meander_localization PRIVATE -fno-math-errno)
+# No FMA contraction: the homing kernel's AVX2 clone, the baseline and a MEANDER_NATIVE build
+# then give bit-identical weights (checked), so runs reproduce across machines.
+target_compile_options(meander_localization PRIVATE -fno-math-errno -ffp-contract=off)

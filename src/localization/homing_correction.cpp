@@ -72,7 +72,7 @@ template <bool kUseHome, bool kUseCompass>
 // One AVX2 clone besides the baseline, picked at load time. Only wider vectors, no FMA (and ISO
 // C++ mode keeps contraction off), so both clones give bit-identical results: runs stay
 // reproducible across machines.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__) && !defined(MEANDER_NO_TARGET_CLONES)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void RunKernel(const KernelArgs& a, HomingCue cue) {
