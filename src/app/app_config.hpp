@@ -7,17 +7,20 @@
 
 #include "meander/core/options.hpp"
 #include "meander/core/robot_geometry.hpp"
+#include "meander/homing/min_warp_options.hpp"
 
 namespace meander::app {
 
 struct AppConfig {
   // Add a module's options here and in Sections() below.
   RobotGeometry robot;
+  homing::MinWarpOptions minwarp;
 
   // The sections in a fixed order: the order of `meander config --dump`.
   std::vector<OptionSection> Sections() {
     std::vector<OptionSection> s;
     s.push_back(MakeOptionSection("robot", robot));
+    s.push_back(MakeOptionSection("minwarp", minwarp));
     return s;
   }
 };

@@ -22,6 +22,13 @@ namespace {
 
 constexpr int16_t kNoCandidate = 32767;
 
+// v in [-2W, 2W) wrapped to [0, W) without a division (this runs once per run of candidates).
+inline int WrapColumn(int v, int W) {
+  v += 2 * W;
+  while (v >= W) v -= W;
+  return v;
+}
+
 // Sums of the column minima, psi-major: sums[pi * alpha_count + ai] for the window's ψ index pi
 // and α index ai.
 using Sums = std::vector<int64_t>;
@@ -59,15 +66,17 @@ void SearchPortable(const ScalePlaneStack& st, const SearchWindow& win, Sums& su
   const int L = win.alpha_count;
   std::vector<int16_t> minv(L);
   std::vector<int32_t> acc(size_t(win.psi_count) * L, 0);
-  for (int x = 0; x < W; ++x) {
-    const int m = x / q, r = x % q;
+  // x in the order r-major (x = m·q + r): consecutive x then read the same table rows shifted
+  // by one position, which keeps the rows in cache (the table is several MB).
+  for (int xi = 0; xi < W; ++xi) {
+    const int r = xi / n, m = xi % n, x = m * q + r;
     const int kstart = (win.alpha_first + m) % n;
     for (int pi = 0; pi < win.psi_count; ++pi) {
       const int psi_col = ((win.psi_first + pi) % g.steps_psi) * g.cols_per_psi;
       std::fill(minv.begin(), minv.end(), kNoCandidate);
       for (int ri = g.run_begin[x]; ri < g.run_begin[x + 1]; ++ri) {
         const auto& run = g.runs[ri];
-        int d = ((run.y_first - psi_col) % W + W) % W;
+        int d = WrapColumn(run.y_first - psi_col, W);
         for (int y = run.y_first; y <= run.y_last; ++y) {
           const int16_t* row = st.Row(run.scale, d, r) + kstart;
           for (int l = 0; l < L; ++l) minv[l] = std::min(minv[l], row[l]);
@@ -93,8 +102,10 @@ MEANDER_TARGET_AVX2 void SearchAvx2Blocks(const ScalePlaneStack& st, const Searc
   std::vector<int32_t> acc(size_t(win.psi_count) * lanes, 0);
   // Distance in int16 between the rows of d and d + 1 (same s, r).
   const ptrdiff_t dstride = ptrdiff_t(q) * st.row_length();
-  for (int x = 0; x < W; ++x) {
-    const int m = x / q, r = x % q;
+  // x in the order r-major (x = m·q + r): consecutive x then read the same table rows shifted
+  // by one position, which keeps the rows in cache (the table is several MB).
+  for (int xi = 0; xi < W; ++xi) {
+    const int r = xi / n, m = xi % n, x = m * q + r;
     const int kstart = (win.alpha_first + m) % n;
     const int rb = g.run_begin[x], re = g.run_begin[x + 1];
     for (int pi = 0; pi < win.psi_count; ++pi) {
@@ -103,7 +114,7 @@ MEANDER_TARGET_AVX2 void SearchAvx2Blocks(const ScalePlaneStack& st, const Searc
       for (int b = 0; b < NB; ++b) mv[b] = _mm256_set1_epi16(kNoCandidate);
       for (int ri = rb; ri < re; ++ri) {
         const auto& run = g.runs[ri];
-        int d = ((run.y_first - psi_col) % W + W) % W;
+        int d = WrapColumn(run.y_first - psi_col, W);
         const int16_t* base = st.Row(run.scale, 0, r) + kstart;
         const int16_t* row = base + d * dstride;
         const int16_t* wrap = base + ptrdiff_t(W) * dstride;

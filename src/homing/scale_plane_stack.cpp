@@ -141,9 +141,18 @@ PermutedScale Permute(const ScaleSides& sides, int s, int W, int H, int q, int n
   p.b.assign(size_t(H) * q * KB, 0.0f);
   p.na.assign(size_t(q) * KA, 0.0f);
   p.nb.assign(size_t(q) * KB, 0.0f);
+  // Cyclic continuation of a B row: positions n .. KB-1 repeat 0 .. KB-n-1.
+  auto extend = [n, KB](float* row) {
+    for (int k = n; k < KB; ++k) row[k] = row[k - n];
+  };
   for (int r = 0; r < q; ++r) {
-    for (int k = 0; k < n; ++k) p.na[size_t(r) * KA + k] = sides.na[s][k * q + r];
-    for (int k = 0; k < KB; ++k) p.nb[size_t(r) * KB + k] = sides.nb[s][(k % n) * q + r];
+    float* pna = &p.na[size_t(r) * KA];
+    float* pnb = &p.nb[size_t(r) * KB];
+    for (int k = 0, c = r; k < n; ++k, c += q) {
+      pna[k] = sides.na[s][c];
+      pnb[k] = sides.nb[s][c];
+    }
+    extend(pnb);
   }
   for (int u = 0; u < H; ++u) {
     const int16_t* a = &sides.a[s][size_t(u) * W];
@@ -151,8 +160,11 @@ PermutedScale Permute(const ScaleSides& sides, int s, int W, int H, int q, int n
     for (int r = 0; r < q; ++r) {
       float* pa = &p.a[(size_t(u) * q + r) * KA];
       float* pb = &p.b[(size_t(u) * q + r) * KB];
-      for (int k = 0; k < n; ++k) pa[k] = a[k * q + r];
-      for (int k = 0; k < KB; ++k) pb[k] = b[(k % n) * q + r];
+      for (int k = 0, c = r; k < n; ++k, c += q) {
+        pa[k] = a[c];
+        pb[k] = b[c];
+      }
+      extend(pb);
     }
   }
   return p;
@@ -252,8 +264,12 @@ void BuildFast(const ScaleSides& sides, const MinWarpOptions& options, float uni
             BlockPortable(x, rows);
           }
           // Cyclic continuation of each row (the search reads runs that wrap around).
-          for (int t = 0; t < x.count; ++t)
-            for (int k = n; k < R; ++k) rows[t][k] = rows[t][k - n];
+          for (int t = 0; t < x.count; ++t) {
+            int16_t* row = rows[t];
+            int k = n;
+            for (; k + n <= R; k += n) std::memcpy(row + k, row, sizeof(int16_t) * n);
+            for (; k < R; ++k) row[k] = row[k - n];
+          }
         }
       }
     }

@@ -1,0 +1,93 @@
+// Min-warping speed per image pair (paper §2: under 10 ms for 360×30 with the ±π/4 window, SSE2
+// on a 2013 i7). Views from the analytic circular room of the tests; seeded, so every run times
+// the same work. Arguments: image height (width 360), implementation 0 = reference,
+// 1 = portable, 2 = fast (AVX2 when the CPU has it).
+//
+//   build-minwarp/bench/homing/min_warp_bench --benchmark_min_time=0.5
+
+#include <benchmark/benchmark.h>
+
+#include "meander/homing/min_warp.hpp"
+#include "testing/circular_room.hpp"
+
+namespace meander::homing {
+namespace {
+
+const char* kImpl[] = {"reference", "portable", "fast"};
+
+struct Pair {
+  Panorama snapshot, current;
+};
+
+Pair MakePair(int height) {
+  const testing::CircularRoom room(2.5, 17);
+  return {room.Render(Pose2(0.1, -0.2, 0.4), 360, height, 1), room.Render(Pose2(0.45, 0.05, -0.3), 360, height, 1)};
+}
+
+MinWarpOptions Options(int impl) {
+  MinWarpOptions o;
+  o.implementation = kImpl[impl];
+  return o;
+}
+
+void BM_BuildScalePlanes(benchmark::State& state) {
+  const Pair p = MakePair(static_cast<int>(state.range(0)));
+  const MinWarpOptions o = Options(static_cast<int>(state.range(1)));
+  const auto geometry = BuildMinWarpGeometry(360, o);
+  ScalePlaneStack stack;
+  for (auto _ : state) {
+    BuildScalePlanesInto(p.snapshot, p.current, o, geometry, stack);
+    benchmark::DoNotOptimize(stack.Row(0, 0, 0));
+  }
+  // Multiply-accumulates of the column dot products: scales × W² × H.
+  state.counters["MAC/s"] = benchmark::Counter(double(stack.num_scales()) * 360 * 360 * state.range(0),
+                                               benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(kImpl[state.range(1)]);
+}
+
+void Search(benchmark::State& state, bool windowed) {
+  const Pair p = MakePair(static_cast<int>(state.range(0)));
+  const MinWarpOptions o = Options(static_cast<int>(state.range(1)));
+  const ScalePlaneStack stack = BuildScalePlanes(p.snapshot, p.current, o);
+  const SearchWindow win = windowed ? MakeSearchWindow(o, HomingPrediction{2.8, 0.7}) : FullSearchWindow(o);
+  for (auto _ : state) {
+    MinWarpResult r = MinWarp(stack, o, win);
+    benchmark::DoNotOptimize(r.best_sum);
+  }
+  // Candidate comparisons (one min each): hypotheses × (x, y) pairs per hypothesis.
+  state.counters["min/s"] =
+      benchmark::Counter(double(win.alpha_count) * win.psi_count * stack.geometry().candidates_per_hypothesis,
+                         benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(kImpl[state.range(1)]);
+}
+
+void BM_SearchWindow(benchmark::State& state) { Search(state, true); }
+void BM_SearchFull(benchmark::State& state) { Search(state, false); }
+
+void BM_HomePairWindow(benchmark::State& state) {
+  const Pair p = MakePair(static_cast<int>(state.range(0)));
+  const MinWarpOptions o = Options(static_cast<int>(state.range(1)));
+  const auto geometry = BuildMinWarpGeometry(360, o);
+  ScalePlaneStack stack;
+  const SearchWindow win = MakeSearchWindow(o, HomingPrediction{2.8, 0.7});
+  for (auto _ : state) {
+    BuildScalePlanesInto(p.snapshot, p.current, o, geometry, stack);
+    MinWarpResult r = MinWarp(stack, o, win);
+    benchmark::DoNotOptimize(r.best_sum);
+  }
+  state.SetLabel(kImpl[state.range(1)]);
+}
+
+void Args(benchmark::internal::Benchmark* b, bool with_reference) {
+  for (int h : {30, 48, 60})
+    for (int impl = with_reference ? 0 : 1; impl < 3; ++impl) b->Args({h, impl});
+  b->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(BM_BuildScalePlanes)->Apply([](auto* b) { Args(b, true); });
+BENCHMARK(BM_SearchWindow)->Apply([](auto* b) { Args(b, true); });
+BENCHMARK(BM_SearchFull)->Apply([](auto* b) { Args(b, false); })->Args({30, 0});
+BENCHMARK(BM_HomePairWindow)->Apply([](auto* b) { Args(b, false); });
+
+}  // namespace
+}  // namespace meander::homing
