@@ -1,0 +1,55 @@
+#pragma once
+// Coverage accounting (DESIGN.md §5), world side: what the floor really saw.
+//  - Cleanable floor: free cells within w_port/2 of a robot-centre position that is collision-free
+//    (robot disk) and connected to the dock.
+//  - Cleaned floor: the suction port swept between consecutive TRUE poses covers the cell's centre
+//    (occupancy::PortCoverage, the same code the robot uses on its estimated poses).
+//  - Coverage = |cleaned ∩ cleanable| / |cleanable|; repeated = share of those cleaned cells
+//    covered in two or more separate passes.
+// Everything is on the plan's own grid, so cells compare one to one.
+
+#include <cstdint>
+#include <vector>
+
+#include "meander/core/pose2.hpp"
+#include "meander/occupancy/grid_2d.hpp"
+#include "meander/occupancy/port_coverage.hpp"
+#include "meander/world/floor_plan.hpp"
+
+namespace meander::eval {
+
+struct CoverageOptions {
+  double port_width = 0.3;     // [m] suction port (DESIGN.md §5: 0.3 m = the lane distance)
+  double robot_radius = 0.165;  // [m] body (paper §5.1)
+  double robot_height = 0.10;   // [m] furniture reaching below this blocks the body (§5.1)
+};
+
+occupancy::GridGeometry ToOccupancyGeometry(const world::GridGeometry& g);
+
+struct CleanableFloor {
+  occupancy::GridGeometry geometry;
+  std::vector<uint8_t> centre_reachable;  // collision-free robot centre, connected to the dock
+  std::vector<uint8_t> cleanable;
+  size_t cleanable_cells = 0;
+  double cleanable_m2 = 0.0;
+  bool dock_reachable = false;  // false: the dock itself is not a collision-free centre
+};
+
+// The clearance of a cell centre to a blocking cell is taken to the blocking cell's square
+// (centre distance less half a cell), which is exact along walls and errs by under a third of a
+// cell at diagonal corners. A dock a little too close to a wall starts the flood fill from the
+// nearest collision-free centre within 0.1 m.
+CleanableFloor ComputeCleanableFloor(const world::FloorPlan& plan, const Pose2& dock, const CoverageOptions& options);
+
+struct CoverageReport {
+  double coverage = 0.0;        // cleaned ∩ cleanable / cleanable, 0..1
+  double repeated = 0.0;        // share of cleaned ∩ cleanable cells with >= 2 passes, 0..1
+  double cleanable_m2 = 0.0;
+  double cleaned_m2 = 0.0;      // cleaned ∩ cleanable
+  double cleaned_outside_m2 = 0.0;  // cleaned but not cleanable (0 for collision-free true poses)
+  double missed_m2 = 0.0;       // cleanable, never cleaned
+};
+
+CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::PortCoverage& cleaned);
+
+}  // namespace meander::eval

@@ -1,0 +1,41 @@
+#pragma once
+// The coverage picture (issue 5, like the paper's Fig. 18 right): the plan, cleaned floor shaded
+// by how often it was passed, cleanable floor that was missed in a warning colour, the true path
+// (each part in its own colour, transit dashed grey), the dock. And the count map as a ROS-style
+// raw PGM + YAML.
+
+#include <string>
+#include <vector>
+
+#include "meander/core/pose2.hpp"
+#include "meander/eval/coverage.hpp"
+#include "meander/io/canvas.hpp"
+#include "meander/occupancy/port_coverage.hpp"
+#include "meander/world/floor_plan.hpp"
+
+namespace meander::eval {
+
+// A stretch of the path driven in one mode: part >= 0 = cleaning that part, -1 = transit.
+struct PathStretch {
+  int part = -1;
+  std::vector<Pose2> poses;
+};
+
+struct CoverageDrawOptions {
+  double px_per_metre = 0.0;  // 0 = the plan drawing's default
+  double robot_radius = 0.165;
+  double robot_height = 0.10;
+  std::string title;          // a line of text at the top-left (e.g. "coverage 97.1 %")
+};
+
+io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floor,
+                        const occupancy::PortCoverage& cleaned, const std::vector<PathStretch>& path,
+                        const CoverageDrawOptions& options = {});
+
+// The passes per cell, clamped to 255, as `mode: raw` PGM + YAML (yaml_path ends in .yaml).
+void WriteCoverageCountMap(const occupancy::PortCoverage& cleaned, const std::string& yaml_path);
+
+// Distinct colour of part k (cycled).
+io::Rgb PartColour(int part);
+
+}  // namespace meander::eval

@@ -1,0 +1,109 @@
+#include "meander/eval/coverage.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <vector>
+
+#include "meander/occupancy/distance_transform.hpp"
+
+namespace meander::eval {
+
+occupancy::GridGeometry ToOccupancyGeometry(const world::GridGeometry& g) {
+  occupancy::GridGeometry o;
+  o.width = g.width;
+  o.height = g.height;
+  o.resolution = g.resolution;
+  o.origin_x = g.origin_x;
+  o.origin_y = g.origin_y;
+  return o;
+}
+
+CleanableFloor ComputeCleanableFloor(const world::FloorPlan& plan, const Pose2& dock, const CoverageOptions& o) {
+  CleanableFloor f;
+  const occupancy::GridGeometry g = ToOccupancyGeometry(plan.grid);
+  f.geometry = g;
+  std::vector<uint8_t> blocked(g.size());
+  for (size_t i = 0; i < blocked.size(); ++i) blocked[i] = plan.BlocksBelow(i, o.robot_height);
+  const std::vector<float> dist = occupancy::DistanceToMask(g, blocked);
+  std::vector<uint8_t> valid(g.size(), 0);
+  for (int r = 0; r < g.height; ++r)
+    for (int c = 0; c < g.width; ++c) {
+      // Outside the grid counts as blocking too (the simulator never lets the robot leave it).
+      const double to_edge = g.resolution * std::min({c, r, g.width - 1 - c, g.height - 1 - r});
+      const size_t i = g.Index(c, r);
+      valid[i] = !blocked[i] && dist[i] - 0.5 * g.resolution >= o.robot_radius && to_edge >= o.robot_radius;
+    }
+  // Flood fill (4-connected) from the dock's cell, or the nearest valid cell within 0.1 m.
+  int dc = 0, dr = 0;
+  g.CellOf(dock.x, dock.y, &dc, &dr);
+  size_t seed = g.size();
+  if (g.Contains(dc, dr) && valid[g.Index(dc, dr)]) {
+    seed = g.Index(dc, dr);
+    f.dock_reachable = true;
+  } else {
+    const int k = int(std::ceil(0.1 / g.resolution));
+    double best = 1e300;
+    for (int r = dr - k; r <= dr + k; ++r)
+      for (int c = dc - k; c <= dc + k; ++c) {
+        if (!g.Contains(c, r) || !valid[g.Index(c, r)]) continue;
+        const double d = (g.CellCenter(c, r) - dock.position()).norm();
+        if (d <= 0.1 && d < best) {
+          best = d;
+          seed = g.Index(c, r);
+        }
+      }
+  }
+  f.centre_reachable.assign(g.size(), 0);
+  f.cleanable.assign(g.size(), 0);
+  if (seed == g.size()) return f;
+  std::vector<size_t> stack = {seed};
+  f.centre_reachable[seed] = 1;
+  while (!stack.empty()) {
+    const size_t i = stack.back();
+    stack.pop_back();
+    const int c = int(i % size_t(g.width)), r = int(i / size_t(g.width));
+    const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& d : nb) {
+      const int nc = c + d[0], nr = r + d[1];
+      if (!g.Contains(nc, nr)) continue;
+      const size_t j = g.Index(nc, nr);
+      if (valid[j] && !f.centre_reachable[j]) {
+        f.centre_reachable[j] = 1;
+        stack.push_back(j);
+      }
+    }
+  }
+  const std::vector<float> to_centre = occupancy::DistanceToMask(g, f.centre_reachable);
+  for (size_t i = 0; i < g.size(); ++i) {
+    f.cleanable[i] = !blocked[i] && to_centre[i] <= 0.5 * o.port_width + 1e-9;
+    f.cleanable_cells += f.cleanable[i];
+  }
+  f.cleanable_m2 = f.cleanable_cells * g.cell_area();
+  return f;
+}
+
+CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::PortCoverage& cleaned) {
+  assert(cleaned.passes().size() == floor.cleanable.size());
+  CoverageReport rep;
+  size_t in = 0, repeated = 0, outside = 0;
+  const auto& passes = cleaned.passes();
+  for (size_t i = 0; i < passes.size(); ++i) {
+    if (passes[i] == 0) continue;
+    if (floor.cleanable[i]) {
+      ++in;
+      repeated += passes[i] >= 2;
+    } else {
+      ++outside;
+    }
+  }
+  const double a = floor.geometry.cell_area();
+  rep.cleanable_m2 = floor.cleanable_m2;
+  rep.cleaned_m2 = in * a;
+  rep.cleaned_outside_m2 = outside * a;
+  rep.missed_m2 = (floor.cleanable_cells - in) * a;
+  rep.coverage = floor.cleanable_cells ? double(in) / double(floor.cleanable_cells) : 0.0;
+  rep.repeated = in ? double(repeated) / double(in) : 0.0;
+  return rep;
+}
+
+}  // namespace meander::eval

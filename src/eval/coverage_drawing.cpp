@@ -1,0 +1,77 @@
+#include "meander/eval/coverage_drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "meander/occupancy/ros_map_writer.hpp"
+#include "meander/world/floor_plan_drawing.hpp"
+
+namespace meander::eval {
+namespace {
+
+constexpr io::Rgb kMissed{255, 120, 0};  // warning orange
+// Cleaned: light to dark green by passes 1, 2, 3+.
+constexpr io::Rgb kCleaned[3] = {{190, 235, 190}, {110, 195, 120}, {40, 130, 60}};
+
+}  // namespace
+
+io::Rgb PartColour(int part) {
+  static constexpr io::Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40},  {148, 103, 189}, {140, 86, 75},
+                                         {227, 119, 194}, {23, 190, 207}, {188, 189, 34},  {255, 127, 14},
+                                         {44, 60, 140},  {120, 20, 60}};
+  const int n = int(sizeof kPalette / sizeof kPalette[0]);
+  return kPalette[((part % n) + n) % n];
+}
+
+io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floor,
+                        const occupancy::PortCoverage& cleaned, const std::vector<PathStretch>& path,
+                        const CoverageDrawOptions& o) {
+  world::PlanDrawOptions po;
+  po.px_per_metre = o.px_per_metre;
+  po.robot_radius = o.robot_radius;
+  po.robot_height = o.robot_height;
+  io::Canvas canvas = world::DrawFloorPlan(plan, po);
+  const double ppm = world::PlanPixelsPerMetre(plan, po);
+  const auto& g = floor.geometry;
+  const Eigen::Vector2d p0 = canvas.ToPixel({g.origin_x, g.y_max()});
+  const Eigen::Vector2d p1 = canvas.ToPixel({g.x_max(), g.origin_y});
+  const int c0 = std::max(0, int(std::floor(p0.x()))), c1 = std::min(canvas.width(), int(std::ceil(p1.x())));
+  const int r0 = std::max(0, int(std::floor(p0.y()))), r1 = std::min(canvas.height(), int(std::ceil(p1.y())));
+  const auto& passes = cleaned.passes();
+  for (int r = r0; r < r1; ++r) {
+    for (int c = c0; c < c1; ++c) {
+      const double x = g.origin_x + (c + 0.5 - p0.x()) / ppm;
+      const double y = g.y_max() - (r + 0.5 - p0.y()) / ppm;
+      int col = 0, row = 0;
+      g.CellOf(x, y, &col, &row);
+      if (!g.Contains(col, row)) continue;
+      const size_t i = g.Index(col, row);
+      if (passes[i] > 0) {
+        canvas.SetPixel(c, r, kCleaned[std::min<int>(passes[i], 3) - 1]);
+      } else if (floor.cleanable[i]) {
+        canvas.SetPixel(c, r, kMissed);
+      }
+    }
+  }
+  for (const PathStretch& s : path) {
+    std::vector<Eigen::Vector2d> pts;
+    pts.reserve(s.poses.size());
+    for (const Pose2& p : s.poses) pts.push_back(p.position());
+    if (pts.size() < 2) continue;
+    if (s.part < 0) {
+      canvas.Polyline(pts, {90, 90, 90}, 1, true);
+    } else {
+      canvas.Polyline(pts, PartColour(s.part), 1);
+    }
+  }
+  if (!o.title.empty()) canvas.TextPx(8, 18, o.title, {20, 20, 20}, 0.5, 1);
+  return canvas;
+}
+
+void WriteCoverageCountMap(const occupancy::PortCoverage& cleaned, const std::string& yaml_path) {
+  std::vector<uint8_t> v(cleaned.passes().size());
+  for (size_t i = 0; i < v.size(); ++i) v[i] = uint8_t(std::min<int>(cleaned.passes()[i], 255));
+  occupancy::WriteRosRawMap(cleaned.geometry(), v, yaml_path);
+}
+
+}  // namespace meander::eval

@@ -1,0 +1,101 @@
+#include "meander/eval/coverage.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "meander/core/angles.hpp"
+#include "meander/eval/coverage_drawing.hpp"
+#include "meander/io/atomic_file.hpp"
+#include "meander/world/floor_plan_builder.hpp"
+
+namespace meander::eval {
+namespace {
+
+// Meander lanes at y = y0, y0 + 0.3, ... from x0 to x1 with turns and 0.3 m switches,
+// 0.01 m per cycle, all collision-free in a room whose walls are >= 0.165 m away.
+std::vector<Pose2> Meander(double x0, double x1, double y0, int lanes) {
+  std::vector<Pose2> path;
+  for (int k = 0; k < lanes; ++k) {
+    const double y = y0 + 0.3 * k;
+    const bool fwd = k % 2 == 0;
+    const int n = int(std::round((x1 - x0) / 0.01));
+    for (int i = 0; i <= n; ++i) path.push_back({fwd ? x0 + 0.01 * i : x1 - 0.01 * i, y, fwd ? 0.0 : kPi});
+    if (k + 1 == lanes) break;
+    const double xe = fwd ? x1 : x0, th0 = fwd ? 0.0 : kPi, turn = fwd ? kPi / 2 : -kPi / 2;
+    for (int i = 1; i <= 20; ++i) path.push_back({xe, y, WrapAngle(th0 + turn * i / 20)});
+    for (int i = 1; i <= 30; ++i) path.push_back({xe, y + 0.01 * i, kPi / 2});
+    for (int i = 1; i <= 20; ++i) path.push_back({xe, y + 0.3, WrapAngle(kPi / 2 + turn * i / 20)});
+  }
+  return path;
+}
+
+TEST(Coverage, CleanableFloorOfARectangularRoomIsTheRoomLessAThinRim) {
+  const world::FloorPlan plan = world::MakeRectangleRoom(3.0, 2.0, 2.5, 0.02);
+  const CleanableFloor f = ComputeCleanableFloor(plan, {1.5, 1.0, 0.0}, {});
+  EXPECT_TRUE(f.dock_reachable);
+  // Centres at >= 0.165 m from the walls, port 0.15 m to each side: a 0.015 m rim stays dirty,
+  // which on a 0.02 m grid is one row of cells along every wall.
+  const double expected = (3.0 - 2 * 0.02) * (2.0 - 2 * 0.02);
+  EXPECT_NEAR(f.cleanable_m2, expected, 0.03);
+  EXPECT_LT(f.cleanable_m2, 6.0);
+}
+
+TEST(Coverage, ARoomBehindAClosedWallIsNotCleanableButThroughAnEightyCentimetreDoorItIs) {
+  for (bool door : {false, true}) {
+    world::FloorPlan plan = world::MakeRectangleRoom(6.0, 3.0, 2.5, 0.02);
+    world::SetCellsInRect(plan, {2.96, 0.0}, {3.04, 3.0}, world::CellClass::kOccupied);
+    if (door) world::SetCellsInRect(plan, {2.96, 1.1}, {3.04, 1.9}, world::CellClass::kFree);
+    world::RebuildSpans(plan);
+    const CleanableFloor f = ComputeCleanableFloor(plan, {1.0, 1.5, 0.0}, {});
+    int c = 0, r = 0;
+    f.geometry.CellOf(4.5, 1.5, &c, &r);
+    EXPECT_EQ(f.cleanable[f.geometry.Index(c, r)], door ? 1 : 0) << "door " << door;
+    EXPECT_NEAR(f.cleanable_m2, door ? 17.6 : 8.7, 0.3) << "door " << door;
+  }
+}
+
+TEST(Coverage, CoverageNeverAboveTheCleanableFloorAndCollisionFreePathsCleanOnlyCleanableCells) {
+  const world::FloorPlan plan = world::MakeRectangleRoom(3.0, 2.14, 2.5, 0.02);
+  const CleanableFloor f = ComputeCleanableFloor(plan, {0.2, 0.2, 0.0}, {});
+  occupancy::PortCoverage cov(f.geometry, 0.3);
+  // Lanes from y = 0.17 to 1.97 (7 lanes), x from 0.17 to 2.83: the body never touches a wall.
+  for (const Pose2& p : Meander(0.17, 2.83, 0.17, 7)) cov.AddPose(p);
+  const CoverageReport rep = EvaluateCoverage(f, cov);
+  EXPECT_LE(rep.coverage, 1.0);
+  EXPECT_LE(rep.cleaned_m2, rep.cleanable_m2 + 1e-12);
+  EXPECT_DOUBLE_EQ(rep.cleaned_outside_m2, 0.0);
+  // The lanes leave only the strips by the two end walls and the corners of the turns.
+  EXPECT_GT(rep.coverage, 0.97);
+  // Turns and switches re-cover the lane ends: a little repeated coverage, not much.
+  EXPECT_GT(rep.repeated, 0.0);
+  EXPECT_LT(rep.repeated, 0.15);
+  EXPECT_NEAR(rep.cleaned_m2 + rep.missed_m2, rep.cleanable_m2, 1e-9);
+}
+
+TEST(Coverage, PictureAndCountMapAreWritten) {
+  const world::FloorPlan plan = world::MakeRectangleRoom(2.0, 1.5, 2.5, 0.02);
+  const CleanableFloor f = ComputeCleanableFloor(plan, {0.3, 0.3, 0.0}, {});
+  occupancy::PortCoverage cov(f.geometry, 0.3);
+  const auto path = Meander(0.2, 1.8, 0.2, 3);
+  for (const Pose2& p : path) cov.AddPose(p);
+  const io::Canvas canvas = DrawCoverage(plan, f, cov, {{0, path}}, {});
+  EXPECT_GT(canvas.width(), 100);
+  // A cleaned cell is green, a missed cleanable one orange.
+  const Eigen::Vector2d cleaned_px = canvas.ToPixel({1.0, 0.2});
+  const io::Rgb c = canvas.GetPixel(int(cleaned_px.x()), int(cleaned_px.y()));
+  EXPECT_GT(c.g, c.r);
+  const Eigen::Vector2d missed_px = canvas.ToPixel({1.0, 1.33});
+  const io::Rgb m = canvas.GetPixel(int(missed_px.x()), int(missed_px.y()));
+  EXPECT_EQ(m.r, 255);
+  EXPECT_EQ(m.g, 120);
+  const auto dir = std::filesystem::path(MEANDER_BINARY_DIR) / "test_out" / "coverage";
+  std::filesystem::remove_all(dir);
+  WriteCoverageCountMap(cov, (dir / "coverage.yaml").string());
+  const std::string pgm = io::ReadFile((dir / "coverage.pgm").string());
+  EXPECT_EQ(pgm.substr(0, 2), "P5");
+  EXPECT_NE(io::ReadFile((dir / "coverage.yaml").string()).find("mode: raw"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace meander::eval
