@@ -27,14 +27,42 @@ ParticleCloud Cloud(const Pose2& mean, double sd, int n, Rng& rng) {
   return ParticleCloud(std::move(ps));
 }
 
+// As the filter stores it in a map node: one correction (three perfect measurements against
+// tight clouds) and low-variance resampling, so the cloud holds runs of copies.
+ParticleCloud Resampled(const Pose2& mean, int n, Rng& rng) {
+  const ParticleCloud prior = Cloud(mean, 0.03, n, rng);
+  std::vector<ParticleCloud> refs;
+  for (double dx : {-0.3, 0.0, 0.3}) refs.push_back(ParticleCloud::AtPose({mean.x + dx, mean.y - 0.3, 0.0}, n));
+  std::vector<LandmarkMeasurement> ms;
+  for (const ParticleCloud& r : refs) {
+    const Pose2 e = r.Estimate();
+    ms.push_back({{true, WrapAngle(std::atan2(e.y - mean.y, e.x - mean.x) - mean.theta),
+                   WrapAngle(e.theta - mean.theta), 0.0},
+                  &r, HomingCue::kBoth});
+  }
+  return LowVarianceResample(prior, NormalizeLogWeights(HomingLogWeights(prior, ms, 100.0, 100.0)),
+                             rng.Uniform());
+}
+
+int Distinct(const ParticleCloud& c) {
+  int d = 0;
+  for (int j = 0; j < c.size(); ++j)
+    d += j == 0 || c[j].x != c[j - 1].x || c[j].y != c[j - 1].y || c[j].theta != c[j - 1].theta;
+  return d;
+}
+
 struct Scene {
   ParticleCloud current;
   std::vector<ParticleCloud> landmarks;
   std::vector<LandmarkMeasurement> measurements;
-  explicit Scene(int m) {
+  // resampled_landmarks: the landmark clouds as stored in map nodes (with copies); otherwise
+  // M distinct particles each, the worst case.
+  explicit Scene(int m, bool resampled_landmarks = false) {
     Rng rng(1);
     current = Cloud({1.0, 0.0, 0.0}, 0.03, m, rng);
-    for (double x : {0.7, 1.0, 1.3}) landmarks.push_back(Cloud({x, 0.3, kPi}, 0.03, m, rng));
+    for (double x : {0.7, 1.0, 1.3})
+      landmarks.push_back(resampled_landmarks ? Resampled({x, 0.3, kPi}, m, rng)
+                                              : Cloud({x, 0.3, kPi}, 0.03, m, rng));
     for (const ParticleCloud& l : landmarks) {
       const Pose2 e = l.Estimate();
       homing::HomingMeasurement h{true, std::atan2(e.y, e.x - 1.0), kPi, 0.0};
@@ -67,6 +95,19 @@ void BM_FilterCorrectHoming3x100x100(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FilterCorrectHoming3x100x100)->Unit(benchmark::kMicrosecond);
+
+// The same with landmark clouds as the filter stores them (resampled: runs of copies).
+void BM_HomingLogWeightsResampledLandmarks(benchmark::State& state) {
+  const Scene s(100, true);
+  double distinct = 0.0;
+  for (const ParticleCloud& l : s.landmarks) distinct += Distinct(l);
+  for (auto _ : state) {
+    std::vector<double> lw = HomingLogWeights(s.current, s.measurements, 100.0, 100.0);
+    benchmark::DoNotOptimize(lw.data());
+  }
+  state.counters["distinct_per_landmark"] = distinct / 3.0;
+}
+BENCHMARK(BM_HomingLogWeightsResampledLandmarks)->Unit(benchmark::kMicrosecond);
 
 void BM_CompassOnly1x100x100(benchmark::State& state) {
   const Scene s(100);

@@ -16,6 +16,7 @@ struct KernelArgs {
   size_t m = 0, n = 0;                      // current particles i, landmark particles j
   const double *px, *py, *ca, *sa, *kcf, *ksf;  // per i: position; cos/sin(θ_i + θ_C); κ_H cos/sin(θ_i + θ_H)
   const double *lx, *ly, *lkc, *lks;          // per j: position; κ_C cos/sin θ_j
+  const double* lmult;                        // per j: number of identical landmark particles
   double* s;                                  // n scratch values
   double* log_sum;                            // out, per i: log Σ_j p_ij
   double bound;                               // upper bound of the exponents, see below
@@ -48,11 +49,11 @@ template <bool kUseHome, bool kUseCompass>
     // 2 bound would leave FastExp's range the row maximum is used, with std::exp.
     double shift = a.bound;
     if (a.use_bound) {
-      for (size_t j = 0; j < a.n; ++j) sv[j] = internal::FastExpNonPositive(sv[j] - shift);
+      for (size_t j = 0; j < a.n; ++j) sv[j] = a.lmult[j] * internal::FastExpNonPositive(sv[j] - shift);
     } else {
       shift = -HUGE_VAL;
       for (size_t j = 0; j < a.n; ++j) shift = std::max(shift, sv[j]);
-      for (size_t j = 0; j < a.n; ++j) sv[j] = std::exp(sv[j] - shift);
+      for (size_t j = 0; j < a.n; ++j) sv[j] = a.lmult[j] * std::exp(sv[j] - shift);
     }
     // Four partial sums in a fixed order: vectorisable and still deterministic (a reassociated
     // reduction would depend on the vector width).
@@ -86,16 +87,28 @@ void RunKernel(const KernelArgs& a, HomingCue cue) {
 void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landmark,
                        const homing::HomingMeasurement& meas, HomingCue cue, double kappa_home,
                        double kappa_compass, std::span<double> log_weights) {
-  const size_t m = static_cast<size_t>(current.size()), n = static_cast<size_t>(landmark.size());
-  // One allocation for all arrays: 6 per current particle, 4 per landmark particle, scratch, out.
-  std::vector<double> buf(7 * m + 5 * n);
+  const size_t m = static_cast<size_t>(current.size());
+  // Landmark clouds are stored right after a correction, i.e. resampled: low-variance
+  // resampling writes the copies of a particle next to each other, often only a few dozen
+  // distinct ones. Each run of identical particles becomes one term times its count (eq. 6 is
+  // a sum over j; eq. 4 gives every landmark particle the same probability 1/M, so the stored
+  // weights are not used). A count of 1 multiplies exactly: no duplicates, same bits.
+  const std::span<const Particle> lp = landmark.particles();
+  std::vector<size_t> first;  // start of each run
+  for (size_t j = 0; j < lp.size(); ++j)
+    if (j == 0 || lp[j].x != lp[j - 1].x || lp[j].y != lp[j - 1].y || lp[j].theta != lp[j - 1].theta)
+      first.push_back(j);
+  const size_t n = first.size();
+  // One allocation for all arrays: 6 per current particle, out, 5 per landmark term, scratch.
+  std::vector<double> buf(7 * m + 6 * n);
   double* b = buf.data();
   KernelArgs a;
   a.m = m;
   a.n = n;
   double *px = b, *py = b + m, *ca = b + 2 * m, *sa = b + 3 * m, *kcf = b + 4 * m, *ksf = b + 5 * m;
   double* out = b + 6 * m;
-  double *lx = b + 7 * m, *ly = lx + n, *lkc = lx + 2 * n, *lks = lx + 3 * n, *scratch = lx + 4 * n;
+  double *lx = b + 7 * m, *ly = lx + n, *lkc = lx + 2 * n, *lks = lx + 3 * n, *lmult = lx + 4 * n,
+         *scratch = lx + 5 * n;
   for (size_t i = 0; i < m; ++i) {
     const Particle& p = current[static_cast<int>(i)];
     px[i] = p.x;
@@ -105,15 +118,16 @@ void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landma
     kcf[i] = kappa_home * std::cos(p.theta + meas.home_angle);
     ksf[i] = kappa_home * std::sin(p.theta + meas.home_angle);
   }
-  for (size_t j = 0; j < n; ++j) {
-    const Particle& p = landmark[static_cast<int>(j)];
-    lx[j] = p.x;
-    ly[j] = p.y;
-    lkc[j] = kappa_compass * std::cos(p.theta);
-    lks[j] = kappa_compass * std::sin(p.theta);
+  for (size_t u = 0; u < n; ++u) {
+    const Particle& p = lp[first[u]];
+    lx[u] = p.x;
+    ly[u] = p.y;
+    lkc[u] = kappa_compass * std::cos(p.theta);
+    lks[u] = kappa_compass * std::sin(p.theta);
+    lmult[u] = static_cast<double>((u + 1 < n ? first[u + 1] : lp.size()) - first[u]);
   }
   a.px = px; a.py = py; a.ca = ca; a.sa = sa; a.kcf = kcf; a.ksf = ksf;
-  a.lx = lx; a.ly = ly; a.lkc = lkc; a.lks = lks;
+  a.lx = lx; a.ly = ly; a.lkc = lkc; a.lks = lks; a.lmult = lmult;
   a.s = scratch;
   a.log_sum = out;
   a.bound = (cue != HomingCue::kCompass ? kappa_home : 0.0) +

@@ -94,6 +94,28 @@ TEST(HomingLogWeights, SuperpositionOfThreeLandmarksAtKappa400StaysFiniteAndExac
     EXPECT_NEAR(w[static_cast<size_t>(i)], static_cast<double>(std::exp(direct[static_cast<size_t>(i)] - mx) / s), 1e-9);
 }
 
+TEST(HomingLogWeights, DuplicatedLandmarkParticlesCountWithTheirMultiplicity) {
+  // A resampled landmark cloud holds runs of copies; they are evaluated once and counted.
+  Rng rng(13);
+  const ParticleCloud cur = GaussianCloud({0.0, 0.0, 0.1}, 0.05, 0.1, 40, rng);
+  const ParticleCloud base = GaussianCloud({0.4, 0.3, 3.0}, 0.05, 0.1, 10, rng);
+  std::vector<Particle> runs, interleaved;
+  for (int k = 0; k < 10; ++k)
+    for (int c = 0; c <= k; ++c) runs.push_back(base[k]);  // 1, 2, ..., 10 copies: 55 particles
+  for (int c = 0; c < 10; ++c)
+    for (int k = c; k < 10; ++k) interleaved.push_back(base[k]);  // same multiset, no runs
+  const ParticleCloud a(runs), b(interleaved);
+  const homing::HomingMeasurement m{true, 0.7, 2.9, 0.0};
+  std::vector<double> la(40, 0.0), lb(40, 0.0);
+  AddHomingLogWeights(cur, {m, &a, HomingCue::kBoth}, 100.0, 100.0, la);
+  AddHomingLogWeights(cur, {m, &b, HomingCue::kBoth}, 100.0, 100.0, lb);
+  for (int i = 0; i < 40; ++i) {
+    const double d = static_cast<double>(DirectLogWeight(cur[i], a, m, 100.0, 100.0, HomingCue::kBoth));
+    EXPECT_NEAR(la[static_cast<size_t>(i)], d, 1e-9 * (1.0 + std::abs(d))) << i;
+    EXPECT_NEAR(la[static_cast<size_t>(i)], lb[static_cast<size_t>(i)], 1e-12 * (1.0 + std::abs(d))) << i;
+  }
+}
+
 TEST(HomingLogWeights, InvalidMeasurementAddsNothing) {
   Rng rng(3);
   const ParticleCloud cur = GaussianCloud({0, 0, 0}, 0.1, 0.1, 10, rng);
