@@ -9,5 +9,6 @@ void RegisterConfigCommand(CLI::App& app);
 void RegisterHomeCommand(CLI::App& app);
 void RegisterShowCommand(CLI::App& app);
 void RegisterConvertCommand(CLI::App& app);
+void RegisterRenderCommand(CLI::App& app);
 
 }  // namespace meander::app

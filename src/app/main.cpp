@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   meander::app::RegisterHomeCommand(app);
   meander::app::RegisterShowCommand(app);
   meander::app::RegisterConvertCommand(app);
+  meander::app::RegisterRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,28 +1,45 @@
 #include "meander/world/panorama_low_pass.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <numbers>
+#include <cstddef>
 #include <vector>
 
 namespace meander::world {
 namespace {
 
-// Periodic kernel of length n whose DFT is H(k) = exp(-(k/n)^2 / (2 s^2)), s in cycles per pixel,
-// returned as taps for offsets 0..r (symmetric), r chosen where the kernel becomes negligible.
-std::vector<double> KernelFromTransfer(int n, double s) {
+// The periodic kernel of length n whose DFT is H(k) = exp(-(k/n)^2 / (2 s^2)), s in cycles per
+// pixel: k[m] = (1/n) sum_k H(k) cos(2 pi k m / n), all n taps. H does not vanish at the Nyquist
+// frequency, so the kernel has a small, slowly decaying ringing tail (about 1e-5); it is kept
+// whole so that the result is exactly the frequency-domain product.
+std::vector<float> KernelFromTransfer(int n, double s) {
   std::vector<double> h(n);
   for (int k = 0; k < n; ++k) {
     const double f = double(k <= n / 2 ? k : k - n) / double(n);
     h[k] = std::exp(-f * f / (2.0 * s * s));
   }
-  std::vector<double> taps;
-  for (int m = 0; m <= n / 2; ++m) {
+  std::vector<float> taps(n);
+  for (int m = 0; m < n; ++m) {
     double sum = 0.0;
-    for (int k = 0; k < n; ++k) sum += h[k] * std::cos(2.0 * std::numbers::pi * double(k) * m / double(n));
-    taps.push_back(sum / double(n));
-    if (m > 0 && std::abs(taps.back()) < 1e-9 * taps[0]) break;
+    for (int k = 0; k < n; ++k) sum += h[k] * std::cos(2.0 * std::numbers::pi * double((size_t(k) * m) % n) / double(n));
+    taps[m] = static_cast<float>(sum / double(n));
   }
   return taps;
+}
+
+// Circular convolution of every line (length n, `lines` of them, element i of line l at
+// data[l * line_stride + i * step]) with the periodic kernel. The loop runs over the kernel
+// taps outside and the positions inside, over a tripled copy of the line, so that the inner
+// loop is contiguous and vectorises.
+void CircularConvolve(std::vector<float>& line3, std::vector<float>& acc, const std::vector<float>& kernel) {
+  const size_t n = kernel.size();
+  std::fill(acc.begin(), acc.end(), 0.0f);
+  for (size_t m = 0; m < n; ++m) {
+    const float k = kernel[m];
+    const float* src = line3.data() + n - m;  // src[c] = line[(c - m) mod n]
+    for (size_t c = 0; c < n; ++c) acc[c] += k * src[c];
+  }
 }
 
 }  // namespace
@@ -32,40 +49,23 @@ void GaussianLowPass(Panorama& img, double relative_cutoff) {
   const int w = img.width, h = img.height;
   const double s = relative_cutoff * 0.5;  // the maximal frequency is 0.5 cycles per pixel
   // Horizontal, circular.
-  const std::vector<double> kx = KernelFromTransfer(w, s);
-  const int rx = int(kx.size()) - 1;
-  std::vector<double> line(w);
+  const std::vector<float> kx = KernelFromTransfer(w, s);
+  std::vector<float> line3(3 * size_t(w)), acc(w);
   for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) line[c] = img.at(r, c);
-    for (int c = 0; c < w; ++c) {
-      double acc = kx[0] * line[c];
-      for (int m = 1; m <= rx; ++m) {
-        // At m = w/2 (w even) both offsets are the same tap of the periodic kernel.
-        const double tap = (2 * m == w) ? 0.5 * kx[m] : kx[m];
-        acc += tap * (line[((c - m) % w + w) % w] + line[(c + m) % w]);
-      }
-      img.at(r, c) = static_cast<float>(acc);
-    }
+    for (int rep = 0; rep < 3; ++rep)
+      for (int c = 0; c < w; ++c) line3[size_t(rep) * w + c] = img.at(r, c);
+    CircularConvolve(line3, acc, kx);
+    for (int c = 0; c < w; ++c) img.at(r, c) = acc[c];
   }
-  // Vertical, mirrored: period 2h, sample r and 2h-1-r are equal.
+  // Vertical, mirrored: a period of 2h in which sample r and 2h-1-r are equal.
   const int n = 2 * h;
-  const std::vector<double> ky = KernelFromTransfer(n, s);
-  const int ry = int(ky.size()) - 1;
-  auto mirror = [&](int i) {
-    i = ((i % n) + n) % n;
-    return i < h ? i : n - 1 - i;
-  };
-  std::vector<double> col(h);
+  const std::vector<float> ky = KernelFromTransfer(n, s);
+  std::vector<float> col3(3 * size_t(n)), accv(n);
   for (int c = 0; c < w; ++c) {
-    for (int r = 0; r < h; ++r) col[r] = img.at(r, c);
-    for (int r = 0; r < h; ++r) {
-      double acc = ky[0] * col[r];
-      for (int m = 1; m <= ry; ++m) {
-        const double tap = (2 * m == n) ? 0.5 * ky[m] : ky[m];
-        acc += tap * (col[mirror(r - m)] + col[mirror(r + m)]);
-      }
-      img.at(r, c) = static_cast<float>(acc);
-    }
+    for (int rep = 0; rep < 3; ++rep)
+      for (int r = 0; r < n; ++r) col3[size_t(rep) * n + r] = img.at(r < h ? r : n - 1 - r, c);
+    CircularConvolve(col3, accv, ky);
+    for (int r = 0; r < h; ++r) img.at(r, c) = accv[r];
   }
 }
 

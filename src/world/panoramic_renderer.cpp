@@ -70,6 +70,15 @@ PanoramicRenderer::PanoramicRenderer(const FloorPlan& plan, const RendererOption
     tangents_[i] = static_cast<float>(std::tan(elevation_deg * std::numbers::pi / 180.0));
   }
   for (const Span& s : plan.span_data) z_top_ = std::max(z_top_, double(s.z_max));
+  // tangent_bucket_[b] = first sample whose tangent is >= b / bucket_scale_; buckets are much
+  // narrower than the sample spacing, so a lookup is followed by at most a step or two.
+  const size_t buckets = 8 * size_t(m) + 1;
+  bucket_scale_ = double(buckets - 1) / double(tangents_.back());
+  tangent_bucket_.resize(buckets + 1);
+  for (size_t b = 0, i = 0; b <= buckets; ++b) {
+    while (i + 1 < size_t(m) && double(tangents_[i]) < double(b) / bucket_scale_) ++i;
+    tangent_bucket_[b] = static_cast<int>(i);
+  }
 }
 
 Panorama PanoramicRenderer::Render(const Pose2& camera_pose) const {
@@ -101,22 +110,47 @@ void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
   const double t_far = std::hypot(grid.x_max() - grid.origin_x, grid.y_max() - grid.origin_y) +
                        std::hypot(ox - grid.origin_x, oy - grid.origin_y);
   const float ceiling = static_cast<float>(options_.ceiling_grey);
-  const float* tan_begin = tangents_.data();
-  const float* tan_end = tan_begin + m;
+  // First sample index with tangent >= t (LowerIndex) or > t (UpperIndex), by a bucket table
+  // and a short scan instead of a binary search (this runs for every solid cell a ray crosses).
+  const float* tan = tangents_.data();
+  auto LowerIndex = [&](double t) {
+    if (t <= 0.0) return 0;
+    if (t > tan[m - 1]) return m;
+    int i = tangent_bucket_[static_cast<size_t>(t * bucket_scale_)];
+    while (tan[i] < t) ++i;
+    return i;
+  };
+  auto UpperIndex = [&](double t) {
+    if (t < 0.0) return 0;
+    if (t >= tan[m - 1]) return m;
+    int i = tangent_bucket_[static_cast<size_t>(t * bucket_scale_)];
+    while (tan[i] <= t) ++i;
+    return i;
+  };
   const uint32_t* span_begin = plan_.span_begin.data();
   const Span* spans = plan_.span_data.data();
   const double inv_samples = 1.0 / (double(sa) * se);
 
   std::vector<float> value(m);
-  std::vector<uint8_t> filled(m);
-  std::vector<double> row_sum(h);
+  // next_open[i]: a sample index >= i that may still be empty (i itself when it is empty); with
+  // path halving, runs of filled samples are jumped over instead of tested one by one.
+  std::vector<int> next_open(m + 1);
+  auto open_from = [&](int i) {
+    while (next_open[i] != i) {
+      next_open[i] = next_open[next_open[i]];
+      i = next_open[i];
+    }
+    return i;
+  };
+  std::vector<float> row_sum(h);
 
   for (int j = 0; j < w; ++j) {
-    std::fill(row_sum.begin(), row_sum.end(), 0.0);
+    std::fill(row_sum.begin(), row_sum.end(), 0.0f);
     for (int s = 0; s < sa; ++s) {
       const double azimuth = (j + frac + (s + 0.5) / sa - 0.5) * col_step;
       const double dx = std::cos(azimuth), dy = std::sin(azimuth);
-      std::fill(filled.begin(), filled.end(), uint8_t{0});
+      std::fill(value.begin(), value.end(), ceiling);  // what an unfilled sample sees
+      for (int i = 0; i <= m; ++i) next_open[i] = i;
       int remaining = m, lowest = 0;
       GridRayTraversal ray(grid, ox, oy, dx, dy, t_far);
       while (ray.valid()) {
@@ -134,27 +168,43 @@ void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
             const double z0 = spans[k].z_min, z1 = spans[k].z_max;
             if (z1 <= hc) continue;  // below the horizon: the floor side is never visible
             // Sample with tangent T meets the span inside the cell iff hc + T*te <= z1 and
-            // hc + T*tx >= z0 (the ray rises monotonically through the cell).
-            const double t_hi = (z1 - hc) / te;
-            const double t_lo = z0 > hc ? (z0 - hc) / tx : -1.0;
-            const int i_lo = static_cast<int>(std::lower_bound(tan_begin, tan_end, static_cast<float>(t_lo)) - tan_begin);
-            const int i_hi = static_cast<int>(std::upper_bound(tan_begin, tan_end, static_cast<float>(t_hi)) - tan_begin);
-            for (int i = std::max(i_lo, lowest); i < i_hi; ++i) {
-              if (filled[i]) continue;
+            // hc + T*tx >= z0 (the ray rises monotonically through the cell). Those with
+            // hc + T*te >= z0 enter through the near face, the others rise in through the bottom.
+            if (z1 - hc < tangents_[lowest] * te) continue;  // passes above the span (all lower samples are filled)
+            const int i_hi = UpperIndex((z1 - hc) / te);
+            int i_lo = lowest, i_face = lowest;
+            if (z0 > hc) {
+              i_lo = std::max(lowest, LowerIndex((z0 - hc) / tx));
+              i_face = std::max(i_lo, LowerIndex((z0 - hc) / te));
+            }
+            const int under_end = std::min(i_face, i_hi);
+            for (int i = open_from(i_lo); i < under_end; i = open_from(i + 1)) {
               const double tan_el = tangents_[i];
-              // The ray enters the span through the cell's near face, or rises into it from below.
-              const double t_hit = hc + tan_el * te >= z0 ? te : (z0 - hc) / tan_el;
-              value[i] = texture_.Sample(ox + t_hit * dx, oy + t_hit * dy, hc + tan_el * t_hit);
-              filled[i] = 1;
+              const double t_hit = (z0 - hc) / tan_el;
+              value[i] = texture_.Sample(ox + t_hit * dx, oy + t_hit * dy, z0);
+              next_open[i] = i + 1;
               --remaining;
+            }
+            int i = i_face < i_hi ? open_from(i_face) : i_hi;
+            if (i < i_hi) {
+              // Face hits share (x, y): one horizontal interpolation for the whole run.
+              const SolidTexture::VerticalLine line = texture_.LineAt(ox + te * dx, oy + te * dy);
+              SolidTexture::LineCursor cursor(texture_, line);
+              for (; i < i_hi; i = open_from(i + 1)) {
+                value[i] = cursor.At(hc + tangents_[i] * te);
+                next_open[i] = i + 1;
+                --remaining;
+              }
             }
           }
           if (remaining == 0) break;
-          while (filled[lowest]) ++lowest;
+          lowest = open_from(lowest);
         }
         ray.Next();
       }
-      for (int i = 0; i < m; ++i) row_sum[i / se] += filled[i] ? value[i] : ceiling;
+      const float* v = value.data();
+      for (int b = 0; b < h; ++b)
+        for (int e = 0; e < se; ++e) row_sum[b] += *v++;
     }
     const int c = (j - shift + w) % w;
     for (int b = 0; b < h; ++b) out->at(h - 1 - b, c) = static_cast<float>(row_sum[b] * inv_samples);

@@ -28,6 +28,7 @@ class GridRayTraversal {
       : grid_(&grid), ox_(ox), oy_(oy), t_max_(t_max) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     inv_dx_ = dx != 0.0 ? 1.0 / dx : kInf;
+    inv_res_ = 1.0 / grid.resolution;
     inv_dy_ = dy != 0.0 ? 1.0 / dy : kInf;
     step_x_ = dx > 0.0 ? 1 : (dx < 0.0 ? -1 : 0);
     step_y_ = dy > 0.0 ? 1 : (dy < 0.0 ? -1 : 0);
@@ -81,14 +82,15 @@ class GridRayTraversal {
       return;
     }
     const double px = ox_ + t * dx, py = oy_ + t * dy;
-    const double fc = std::floor((px - grid_->origin_x) / grid_->resolution);
-    const double fr = std::floor((py - grid_->origin_y) / grid_->resolution);
-    if (fc < 0 || fr < 0 || fc >= grid_->width || fr >= grid_->height) {
+    const double gx = (px - grid_->origin_x) * inv_res_, gy = (py - grid_->origin_y) * inv_res_;
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < grid_->width && gy < grid_->height)) {
       valid_ = false;
       return;
     }
-    col_ = static_cast<int>(fc);
-    row_ = static_cast<int>(fr);
+    // Non-negative here, so truncation is floor. (The cell may be off by one at a boundary;
+    // the caller only skips into empty space, where that cannot change what is seen.)
+    col_ = std::min(static_cast<int>(gx), grid_->width - 1);
+    row_ = std::min(static_cast<int>(gy), grid_->height - 1);
     t_enter_ = t;
     UpdateNextX();
     UpdateNextY();
@@ -114,7 +116,7 @@ class GridRayTraversal {
 
   const GridGeometry* grid_;
   double ox_, oy_, t_max_;
-  double inv_dx_ = 0.0, inv_dy_ = 0.0;
+  double inv_dx_ = 0.0, inv_dy_ = 0.0, inv_res_ = 1.0;
   int step_x_ = 0, step_y_ = 0;
   int col_ = 0, row_ = 0;
   double t_enter_ = 0.0, t_next_x_ = 0.0, t_next_y_ = 0.0;

@@ -6,8 +6,7 @@
 // H(f) = exp(-f^2 / (2 (0.3 * 0.5)^2)) per axis (about a 1.06 px spatial sigma).
 //
 // Horizontally the panorama is cyclic, so the filter is exactly the DFT multiplication,
-// realised as a circular convolution with the inverse DFT of H (the kernel is cut where it falls
-// below 1e-9 of its peak). Vertically the image is not cyclic; it is mirrored at the top and
+// realised as a circular convolution with the whole inverse DFT of H (float arithmetic). Vertically the image is not cyclic; it is mirrored at the top and
 // bottom rows (a period of 2H) so that the horizon row does not mix with the top row.
 
 #include <cstddef>  // before panorama.hpp, which uses size_t without including it

@@ -81,6 +81,8 @@ class PanoramicRenderer {
   SolidTexture texture_;
   std::vector<uint8_t> clearance_;  // per cell: Chebyshev distance in cells to the nearest cell with spans (capped)
   std::vector<float> tangents_;     // elevation sample tangents, ascending (index 0 lowest)
+  std::vector<int> tangent_bucket_; // lookup from a tangent to a nearby sample index
+  double bucket_scale_ = 1.0;
   double z_top_ = 0.0;              // highest span top in the plan [m]
 };
 

@@ -23,6 +23,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "meander/world/floor_plan.hpp"
@@ -41,40 +42,91 @@ class SolidTexture {
   explicit SolidTexture(const TextureSpec& spec, int grid_size = 64);
 
   // Grey value at a world point [m], clamped to [0, 255]. Deterministic per seed.
-  float Sample(double x, double y, double z) const {
-    if (uniform_) return kUniformGrey;
+  float Sample(double x, double y, double z) const { return SampleLine(LineAt(x, y), z); }
+
+  // The texture along the vertical line through (x, y): the horizontal half of the trilinear
+  // interpolation done once, so that many heights on one wall face (a panorama column) cost a
+  // 1-D interpolation each. Sample(x, y, z) == SampleLine(LineAt(x, y), z) exactly.
+  struct VerticalLine {
+    const float* column[2][4] = {};  // per layer: the 4 grid columns around (x, y)
+    float weight[2][4] = {};         // their bilinear weights
+  };
+  VerticalLine LineAt(double x, double y) const {
+    VerticalLine line;
+    if (uniform_) return line;
     const double x2 = c2_ * x - s2_ * y, y2 = s2_ * x + c2_ * y;
-    const float v = kMeanGrey + Trilinear(x * inv_voxel1_ + off1_[0], y * inv_voxel1_ + off1_[1],
-                                          z * inv_voxel1_ + off1_[2]) +
-                    Trilinear(x2 * inv_voxel2_ + off2_[0], y2 * inv_voxel2_ + off2_[1],
-                              z * inv_voxel2_ + off2_[2]);
-    return v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v);
+    Horizontal(x * inv_voxel1_ + off1_[0], y * inv_voxel1_ + off1_[1], line.column[0], line.weight[0]);
+    Horizontal(x2 * inv_voxel2_ + off2_[0], y2 * inv_voxel2_ + off2_[1], line.column[1], line.weight[1]);
+    return line;
   }
+  float SampleLine(const VerticalLine& line, double z) const {
+    if (uniform_) return kUniformGrey;
+    LineCursor cursor(*this, line);
+    return cursor.At(z);
+  }
+
+  // Many heights on one vertical line, cheaply when they come in ascending order: the bilinear
+  // values of the two grid planes around the last height are kept, so a run of heights within
+  // one voxel costs one lerp per layer. Gives exactly SampleLine's values in any order.
+  class LineCursor {
+   public:
+    LineCursor(const SolidTexture& texture, const VerticalLine& line) : tex_(texture), line_(line) {}
+    float At(double z) {
+      if (tex_.uniform_) return kUniformGrey;
+      const float v = kMeanGrey + layer_[0].At(tex_, line_.column[0], line_.weight[0], z * tex_.inv_voxel1_ + tex_.off1_[2]) +
+                      layer_[1].At(tex_, line_.column[1], line_.weight[1], z * tex_.inv_voxel2_ + tex_.off2_[2]);
+      return v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v);
+    }
+
+   private:
+    struct Layer {
+      int64_t plane = std::numeric_limits<int64_t>::min();
+      float below = 0.0f, above = 0.0f;
+      float At(const SolidTexture& t, const float* const column[4], const float weight[4], double gz) {
+        gz += kShift;
+        const int64_t fz = static_cast<int64_t>(gz);
+        if (fz != plane) {
+          const int m = t.n_ - 1;
+          const int iz = int(fz & m), jz = (iz + 1) & m;
+          below = weight[0] * column[0][iz] + weight[1] * column[1][iz] + weight[2] * column[2][iz] + weight[3] * column[3][iz];
+          above = weight[0] * column[0][jz] + weight[1] * column[1][jz] + weight[2] * column[2][jz] + weight[3] * column[3][jz];
+          plane = fz;
+        }
+        return below + float(gz - double(fz)) * (above - below);
+      }
+    };
+    const SolidTexture& tex_;
+    const VerticalLine& line_;
+    Layer layer_[2];
+  };
 
   bool uniform() const { return uniform_; }
   int grid_size() const { return n_; }
   const TextureSpec& spec() const { return spec_; }
 
  private:
-  float Trilinear(double gx, double gy, double gz) const {
-    const double fx = std::floor(gx), fy = std::floor(gy), fz = std::floor(gz);
-    const float tx = float(gx - fx), ty = float(gy - fy), tz = float(gz - fz);
-    // Periodic wrap by masking: N is a power of two and two's complement makes negative
-    // coordinates wrap correctly too.
+  // Grid coordinates are shifted by kShift (a multiple of every allowed N) so that they are
+  // positive for any point within kilometres of the origin, and truncation equals floor —
+  // much cheaper than std::floor on baseline x86-64.
+  static constexpr double kShift = 65536.0;
+  void Horizontal(double gx, double gy, const float* column[4], float weight[4]) const {
+    gx += kShift;
+    gy += kShift;
+    const int64_t fx = static_cast<int64_t>(gx), fy = static_cast<int64_t>(gy);
+    const float tx = float(gx - double(fx)), ty = float(gy - double(fy));
+    // Periodic wrap by masking: N is a power of two.
     const int m = n_ - 1;
-    const int ix = int(int64_t(fx) & m), iy = int(int64_t(fy) & m), iz = int(int64_t(fz) & m);
-    const int jx = (ix + 1) & m, jy = (iy + 1) & m, jz = (iz + 1) & m;
+    const int ix = int(fx & m), iy = int(fy & m), jx = (ix + 1) & m, jy = (iy + 1) & m;
     const float* g = grid_.data();
-    auto at = [&](int i, int j) { return g + (size_t(i) * n_ + j) * n_; };
-    const float *p00 = at(ix, iy), *p01 = at(ix, jy), *p10 = at(jx, iy), *p11 = at(jx, jy);
-    const float a00 = p00[iz] + tz * (p00[jz] - p00[iz]);
-    const float a01 = p01[iz] + tz * (p01[jz] - p01[iz]);
-    const float a10 = p10[iz] + tz * (p10[jz] - p10[iz]);
-    const float a11 = p11[iz] + tz * (p11[jz] - p11[iz]);
-    const float b0 = a00 + ty * (a01 - a00), b1 = a10 + ty * (a11 - a10);
-    return b0 + tx * (b1 - b0);
+    column[0] = g + (size_t(ix) * n_ + iy) * n_;
+    column[1] = g + (size_t(ix) * n_ + jy) * n_;
+    column[2] = g + (size_t(jx) * n_ + iy) * n_;
+    column[3] = g + (size_t(jx) * n_ + jy) * n_;
+    weight[0] = (1.0f - tx) * (1.0f - ty);
+    weight[1] = (1.0f - tx) * ty;
+    weight[2] = tx * (1.0f - ty);
+    weight[3] = tx * ty;
   }
-
   TextureSpec spec_;
   bool uniform_ = false;
   int n_ = 0;
