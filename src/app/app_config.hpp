@@ -6,7 +6,13 @@
 #include <vector>
 
 #include "meander/core/options.hpp"
+#include "meander/control/lane_controller.hpp"
 #include "meander/core/robot_geometry.hpp"
+#include "meander/localization/particle_filter_options.hpp"
+#include "meander/meander/meander_part_options.hpp"
+#include "meander/sim/noise_model_homing.hpp"
+#include "meander/sim/simulated_robot.hpp"
+#include "meander/topomap/landmark_selector.hpp"
 #include "meander/world/panoramic_renderer.hpp"
 #include "meander/world/range_sensor.hpp"
 #include "meander/homing/min_warp_options.hpp"
@@ -19,6 +25,12 @@ struct AppConfig {
   world::RendererOptions renderer;
   world::RangeSensorOptions range;
   homing::MinWarpOptions minwarp;
+  sim::SimulatedRobotOptions sim;               // wheel noise, cycle (§5.2)
+  sim::NoiseModelHomingOptions homing_noise;    // §5.4
+  localization::ParticleFilterOptions filter;   // §3
+  topomap::LandmarkSelectorOptions landmarks;   // §8.2
+  control::LaneControllerOptions control;       // §4.2
+  meander::MeanderPartOptions part;             // §4.1, §8.2
 
   // The sections in a fixed order: the order of `meander config --dump`.
   std::vector<OptionSection> Sections() {
@@ -27,6 +39,12 @@ struct AppConfig {
     s.push_back(MakeOptionSection("renderer", renderer));
     s.push_back(MakeOptionSection("range", range));
     s.push_back(MakeOptionSection("minwarp", minwarp));
+    s.push_back(MakeOptionSection("sim", sim));
+    s.push_back(MakeOptionSection("homing_noise", homing_noise));
+    s.push_back(MakeOptionSection("filter", filter));
+    s.push_back(MakeOptionSection("landmarks", landmarks));
+    s.push_back(MakeOptionSection("control", control));
+    s.push_back(MakeOptionSection("part", part));
     return s;
   }
 };

@@ -6,6 +6,8 @@
 namespace meander::app {
 
 void RegisterConfigCommand(CLI::App& app);
+void RegisterPartCommand(CLI::App& app);
+void RegisterSweepCommand(CLI::App& app);
 void RegisterHomeCommand(CLI::App& app);
 void RegisterShowCommand(CLI::App& app);
 void RegisterConvertCommand(CLI::App& app);

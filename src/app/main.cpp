@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "meander 0.1.0");
   meander::app::RegisterConfigCommand(app);
+  meander::app::RegisterPartCommand(app);
+  meander::app::RegisterSweepCommand(app);
   meander::app::RegisterHomeCommand(app);
   meander::app::RegisterShowCommand(app);
   meander::app::RegisterConvertCommand(app);
