@@ -43,6 +43,8 @@ YAML::Node LoadYamlFile(const std::string& path) {
 StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string prefix, std::vector<std::string> allowed)
     : node_(node), file_(std::move(file)), prefix_(std::move(prefix)), allowed_(std::move(allowed)) {
   if (!node_.IsMap()) throw InputError(file_, prefix_, "expected a mapping of keys (" + Join(allowed_) + ")");
+  // A typo is reported as itself, before the key it misspells is reported missing.
+  RejectUnknownKeys();
 }
 
 bool StrictMap::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
