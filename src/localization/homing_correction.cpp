@@ -143,6 +143,8 @@ void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement
                          double kappa_home, double kappa_compass, std::span<double> log_weights) {
   assert(log_weights.size() == static_cast<size_t>(current.size()));
   if (!m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) return;
+  // A broken homing result (NaN angle) would turn every weight into NaN: it carries nothing.
+  if (!std::isfinite(m.measurement.home_angle) || !std::isfinite(m.measurement.compass)) return;
   AddLogWeightsImpl(current, *m.landmark, m.measurement, m.cue, kappa_home, kappa_compass,
                     log_weights);
 }

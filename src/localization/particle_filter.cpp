@@ -162,6 +162,7 @@ bool ParticleFilter::CorrectHoming(std::span<const LandmarkMeasurement> measurem
   HomingCorrection h;
   for (const LandmarkMeasurement& m : measurements) {
     if (!m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) continue;
+    if (!std::isfinite(m.measurement.home_angle) || !std::isfinite(m.measurement.compass)) continue;
     h.landmarks.push_back({m.measurement, *m.landmark, m.cue});
   }
   if (h.landmarks.empty()) return false;
@@ -171,7 +172,7 @@ bool ParticleFilter::CorrectHoming(std::span<const LandmarkMeasurement> measurem
 
 bool ParticleFilter::CorrectRange(const RangeScan& scan, const WallLine& wall, StepId capture) {
   bool any = false;
-  for (const RangeReading& r : scan.readings) any = any || r.hit;
+  for (const RangeReading& r : scan.readings) any = any || (r.hit && std::isfinite(r.range));
   if (!any) return false;
   if (!(wall.direction.norm() > 0.0))
     throw std::invalid_argument("ParticleFilter::CorrectRange: wall direction must be non-zero");

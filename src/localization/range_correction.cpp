@@ -26,7 +26,7 @@ void AddRangeLogWeights(const ParticleCloud& current, const RangeScan& scan, con
   const double inv_var = 1.0 / (sigma_range * sigma_range);
   const std::span<const Particle> ps = current.particles();
   for (const RangeReading& r : scan.readings) {
-    if (!r.hit) continue;
+    if (!r.hit || !std::isfinite(r.range)) continue;
     for (size_t i = 0; i < ps.size(); ++i) {
       const double e = r.range - ExpectedRange(ps[i].pose(), r.bearing, wall, range_max);
       log_weights[i] -= 0.5 * e * e * inv_var;

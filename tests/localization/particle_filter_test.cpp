@@ -142,6 +142,22 @@ TEST(ParticleFilter, LateCorrectionKeepsLaterOnes) {
   ExpectSameCloud(f.cloud(), ref.cloud);
 }
 
+TEST(ParticleFilter, SameSeedSameBytesOtherSeedOtherCloud) {
+  const ParticleCloud lm = LandmarkAt({0.5, 0.3, kPi}, 100);
+  const std::vector<LandmarkMeasurement> ms{{Perfect({0.1, 0.0, 0.0}, lm.Estimate()), &lm, HomingCue::kBoth}};
+  auto run = [&](uint64_t seed) {
+    ParticleFilter f(ParticleFilterOptions{}, kGeometry, {0, 0, 0}, Rng(seed));
+    for (int s = 1; s <= 30; ++s) {
+      f.Predict(0.01, 0.0103, 0.006);
+      if (s % 10 == 0) f.CorrectHoming(ms, f.step());
+    }
+    return f.cloud();
+  };
+  const ParticleCloud a = run(17), b = run(17), c = run(18);
+  ExpectSameCloud(a, b);
+  EXPECT_NE(a[0].x, c[0].x);
+}
+
 TEST(ParticleFilter, HistoryBoundsAndInvalidInput) {
   ParticleFilterOptions o;
   o.history_steps = 3;
@@ -157,6 +173,16 @@ TEST(ParticleFilter, HistoryBoundsAndInvalidInput) {
   const std::vector<LandmarkMeasurement> invalid{{homing::HomingMeasurement{}, &lm, HomingCue::kBoth}};
   const ParticleCloud before = f.cloud();
   EXPECT_FALSE(f.CorrectHoming(invalid, 5));
+  ExpectSameCloud(before, f.cloud());
+
+  homing::HomingMeasurement nan_result{true, std::nan(""), 0.0, 0.0};
+  const std::vector<LandmarkMeasurement> broken{{nan_result, &lm, HomingCue::kBoth}};
+  EXPECT_FALSE(f.CorrectHoming(broken, 5));
+  ExpectSameCloud(before, f.cloud());
+  RangeScan misses;
+  misses.readings.push_back({kPi / 2, 0.4, false});
+  misses.readings.push_back({kPi / 2, std::nan(""), true});
+  EXPECT_FALSE(f.CorrectRange(misses, WallLine{}, 5));
   ExpectSameCloud(before, f.cloud());
 
   ParticleFilterOptions bad;

@@ -30,8 +30,8 @@ struct LandmarkMeasurement {
 };
 
 // Adds log w_i^L (eq. 6, unnormalised; the constant 1/M of eq. 5 dropped) for one landmark to
-// log_weights[i], i over the current cloud. Invalid measurements (measurement.valid == false) add
-// nothing. kappa_* = 1/σ².
+// log_weights[i], i over the current cloud. Invalid measurements (measurement.valid == false, or
+// a non-finite angle) add nothing. kappa_* = 1/σ².
 void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement& m,
                          double kappa_home, double kappa_compass, std::span<double> log_weights);
 

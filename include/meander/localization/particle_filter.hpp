@@ -63,7 +63,7 @@ class ParticleFilter {
   bool CorrectHoming(std::span<const LandmarkMeasurement> measurements, StepId capture);
 
   // Range correction (§3.4) for the scan taken at step `capture`, likewise delayed-capable.
-  // Returns false and changes nothing when the scan has no hit reading.
+  // Returns false and changes nothing when the scan has no hit reading with a finite range.
   bool CorrectRange(const RangeScan& scan, const WallLine& wall, StepId capture);
 
   const ParticleCloud& cloud() const;

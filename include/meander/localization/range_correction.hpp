@@ -26,8 +26,9 @@ struct WallLine {
 // at the robot centre (RangeReading::range is measured from the centre).
 double ExpectedRange(const Pose2& pose, double bearing, const WallLine& wall, double range_max);
 
-// Adds Σ_beams −½((r − r̂_i)/σ_R)² to log_weights[i] for every reading with hit == true. Readings
-// with hit == false are ignored (the caller passes only the beams on the wall side, §3.4).
+// Adds Σ_beams −½((r − r̂_i)/σ_R)² to log_weights[i] for every reading with hit == true and a
+// finite range. Other readings are ignored (the caller passes only the beams on the wall side,
+// §3.4).
 void AddRangeLogWeights(const ParticleCloud& current, const RangeScan& scan, const WallLine& wall,
                         double sigma_range, double range_max, std::span<double> log_weights);
 
