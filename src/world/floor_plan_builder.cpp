@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "meander/world/furniture.hpp"
+
 namespace meander::world {
 namespace {
 
@@ -108,15 +110,9 @@ void AddBox(FloorPlan& plan, const std::string& name, const Eigen::Vector2d& lo,
 
 void AddTable(FloorPlan& plan, const std::string& name, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
               double top_z, double top_thickness, double leg_size, double leg_inset) {
-  const double top_lo = top_z - top_thickness;
-  const Eigen::Vector2d a = lo + Eigen::Vector2d(leg_inset, leg_inset);
-  const Eigen::Vector2d b = hi - Eigen::Vector2d(leg_inset, leg_inset);
-  const Eigen::Vector2d s(leg_size, leg_size);
-  const Eigen::Vector2d corners[4] = {a, {b.x() - leg_size, a.y()}, b - s, {a.x(), b.y() - leg_size}};
-  for (int i = 0; i < 4; ++i)
-    plan.furniture.push_back({name + "/leg" + std::to_string(i + 1), RectanglePolygon(corners[i], corners[i] + s),
-                              0.0, top_lo});
-  plan.furniture.push_back({name + "/top", RectanglePolygon(lo, hi), top_lo, top_z});
+  // The same expansion as authored furniture with `legs`, so tests and plans build identical tables.
+  const FurnitureItem item{name, RectanglePolygon(lo, hi), top_z - top_thickness, top_z, TableLegs{leg_size, leg_inset}};
+  for (FurniturePiece& piece : ExpandFurniture(item)) plan.furniture.push_back(std::move(piece));
   RebuildSpans(plan);
 }
 
