@@ -79,7 +79,7 @@ void Run(const HomeFlags& f) {
   const homing::MinWarpResult result = homing::MinWarp(stack, o, homing::MakeSearchWindow(o, prediction));
   // With the exchange refinement the final answer may come from the reverse search.
   const homing::HomingMeasurement m =
-      o.exchange ? homing::MinWarpHome(snapshot, current, o, prediction, stack.geometry_ptr())
+      o.exchange != "off" ? homing::MinWarpHome(snapshot, current, o, prediction, stack.geometry_ptr())
                  : homing::ToMeasurement(result);
   if (!f.map.empty()) WriteMap(result, f.map);
 

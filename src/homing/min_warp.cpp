@@ -265,18 +265,27 @@ HomingMeasurement ExchangeViews(const HomingMeasurement& m) {
   return r;
 }
 
+HomingMeasurement CombineExchanged(const HomingMeasurement& forward, const HomingMeasurement& backward,
+                                   const std::string& mode) {
+  if (mode == "better") return backward.match_value < forward.match_value ? backward : forward;
+  HomingMeasurement r = forward;
+  r.home_angle = WrapAngle(forward.home_angle + 0.5 * AngleDiff(backward.home_angle, forward.home_angle));
+  r.compass = WrapAngle(forward.compass + 0.5 * AngleDiff(backward.compass, forward.compass));
+  r.match_value = 0.5 * (forward.match_value + backward.match_value);
+  return r;
+}
+
 HomingMeasurement MinWarpHome(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
                               const std::optional<HomingPrediction>& prediction,
                               std::shared_ptr<const MinWarpGeometry> geometry) {
   const ScalePlaneStack forward = BuildScalePlanes(snapshot, current, options, geometry);
   HomingMeasurement m = ToMeasurement(MinWarp(forward, options, MakeSearchWindow(options, prediction)));
-  if (!options.exchange) return m;
+  if (options.exchange == "off") return m;
   std::optional<HomingPrediction> swapped;
   if (prediction) swapped = ExchangeViews(*prediction);
   const ScalePlaneStack backward = BuildScalePlanes(current, snapshot, options, forward.geometry_ptr());
   const HomingMeasurement b = ToMeasurement(MinWarp(backward, options, MakeSearchWindow(options, swapped)));
-  if (b.match_value < m.match_value) m = ExchangeViews(b);
-  return m;
+  return CombineExchanged(m, ExchangeViews(b), options.exchange);
 }
 
 }  // namespace meander::homing

@@ -160,7 +160,7 @@ TEST(MinWarp, ExchangeViewsIsItsOwnInverse) {
   const CircularRoom room(2.0, 8);
   const Pose2 s(-0.3, 0.1, 1.0), c(0.1, 0.3, 0.2);
   MinWarpOptions o;
-  o.exchange = true;
+  o.exchange = "average";
   const HomingMeasurement e = MinWarpHome(room.Render(s, 360, 30), room.Render(c, 360, 30), o, std::nullopt);
   EXPECT_NEAR(AngleDiff(e.home_angle, CircularRoom::TrueHomeAngle(s, c)), 0.0, 0.1);
   EXPECT_NEAR(AngleDiff(e.compass, CircularRoom::TrueCompass(s, c)), 0.0, 0.05);

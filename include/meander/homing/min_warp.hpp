@@ -61,9 +61,12 @@ HomingMeasurement ToMeasurement(const MinWarpResult& result);
 // and c = −c'. The conversion is its own inverse; it maps predictions and results alike.
 HomingPrediction ExchangeViews(const HomingPrediction& p);
 HomingMeasurement ExchangeViews(const HomingMeasurement& m);
+// Combines the forward result with the exchanged search's result (already mapped back by
+// ExchangeViews) as options.exchange says ("better" or "average").
+HomingMeasurement CombineExchanged(const HomingMeasurement& forward, const HomingMeasurement& backward,
+                                   const std::string& mode);
 
-// Builds the tables and searches, with options.exchange applied (the search also run with the
-// images exchanged; the direction with the smaller match value is kept). `geometry` may be
+// Builds the tables and searches, with options.exchange applied. `geometry` may be
 // reused across calls.
 HomingMeasurement MinWarpHome(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
                               const std::optional<HomingPrediction>& prediction,

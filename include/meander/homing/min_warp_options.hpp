@@ -24,9 +24,10 @@ struct MinWarpOptions {
   // vertical magnification), "tangent" maps elevation e to atan(tan(e)·σ), exact for a vertical
   // wall. A refinement of ours, off by default.
   std::string elevation_model = "linear";
-  // Refinement (off by default): also search with the images exchanged and keep the result of
-  // the direction with the smaller match value (Möller's later papers search both ways).
-  bool exchange = false;
+  // Refinement (off by default): also search with the images exchanged (Möller's later papers
+  // search both ways); "better" keeps the direction with the smaller match value, "average"
+  // takes the circular mean of both directions' home angles and compasses.
+  std::string exchange = "off";
   // Refinement (off by default): refine the best (α, ψ) below the step size by a parabola
   // through the match values of the neighbouring steps, separately in α and ψ.
   bool subpixel = false;
@@ -44,7 +45,7 @@ struct MinWarpOptions {
     v("search", search, {"full", "predicted"}, "search all (α, ψ) or only around the prediction (§2: predicted)");
     v("window_half_width", window_half_width, 0.01, 3.15, "half width of the predicted search window [rad] (§2: π/4)");
     v("elevation_model", elevation_model, {"linear", "tangent"}, "vertical magnification: row index (§2) or elevation tangent");
-    v("exchange", exchange, "refinement: search both ways with the images exchanged, keep the better");
+    v("exchange", exchange, {"off", "better", "average"}, "refinement: also search with the images exchanged");
     v("subpixel", subpixel, "refinement: parabolic interpolation of the best (α, ψ) between steps");
     v("implementation", implementation, {"fast", "portable", "reference"}, "search code: fast (SIMD), portable, reference");
   }
