@@ -1,5 +1,5 @@
 // Column distances of min-warping for every scale (paper §2, eqs. 1 and 2); see the header for
-// the integer arithmetic that makes all implementations agree to the bit.
+// the fixed order of float operations that makes all implementations agree to the bit.
 
 #include "meander/homing/scale_plane_stack.hpp"
 
@@ -14,82 +14,107 @@
 namespace meander::homing {
 namespace {
 
-constexpr int kMaxHeight = 256;  // float dot products of 0..255 columns stay exact below 2^24
+constexpr int kMaxHeight = 256;  // bound of the input check (elevations beyond 90° do not exist)
 
 int RoundUp(int n, int m) { return (n + m - 1) / m * m; }
 
 // Rows counted from the horizon: u = 0 is the image's bottom row. Values rounded to 0..255.
-std::vector<int16_t> QuantizeFromHorizon(const Panorama& p) {
-  std::vector<int16_t> out(size_t(p.width) * p.height);
+std::vector<float> QuantizeFromHorizon(const Panorama& p) {
+  std::vector<float> out(size_t(p.width) * p.height);
   for (int u = 0; u < p.height; ++u) {
     const float* src = &p.pixels[size_t(p.height - 1 - u) * p.width];
-    int16_t* dst = &out[size_t(u) * p.width];
-    for (int c = 0; c < p.width; ++c) {
-      const float v = std::clamp(src[c], 0.0f, 255.0f);
-      dst[c] = static_cast<int16_t>(std::floor(v + 0.5f));
-    }
+    float* dst = &out[size_t(u) * p.width];
+    for (int c = 0; c < p.width; ++c) dst[c] = std::floor(std::clamp(src[c], 0.0f, 255.0f) + 0.5f);
   }
   return out;
 }
 
-// Source row (continuous, pixel centres at integers) and 8-bit weight of every output row of a
-// column magnified by m >= 1 about the horizon.
+// Output row u of a column magnified by m >= 1 about the horizon is (1 − t)·v[i0] + t·v[i1].
 struct MagnifyTap {
-  int i0 = 0, i1 = 0, w1 = 0;  // out = (v[i0]·(256 − w1) + v[i1]·w1 + 128) >> 8
+  int i0 = 0, i1 = 0;
+  float t = 0.0f;
 };
 
 std::vector<MagnifyTap> MagnifyTaps(int height, double m, const std::string& model) {
   std::vector<MagnifyTap> taps(height);
   for (int u = 0; u < height; ++u) {
     const double e = u + 0.5;  // elevation of the output row centre [deg] (1 row per degree)
-    double src = model == "tangent" ? RadToDeg(std::atan(std::tan(DegToRad(std::min(e, 89.5))) / m)) : e / m;
-    double pos = std::max(src - 0.5, 0.0);
-    int i0 = std::min(static_cast<int>(std::floor(pos)), height - 1);
-    int i1 = std::min(i0 + 1, height - 1);
-    int w1 = static_cast<int>(std::lround((pos - i0) * 256.0));
-    if (w1 >= 256) {
-      i0 = i1;
-      w1 = 0;
-    }
-    taps[u] = {i0, i1, w1};
+    const double src = model == "tangent" ? RadToDeg(std::atan(std::tan(DegToRad(std::min(e, 89.5))) / m)) : e / m;
+    const double pos = std::max(src - 0.5, 0.0);
+    const int i0 = std::min(static_cast<int>(std::floor(pos)), height - 1);
+    const int i1 = std::min(i0 + 1, height - 1);
+    taps[u] = {i0, i1, i1 == i0 ? 0.0f : static_cast<float>(pos - i0)};
   }
   return taps;
 }
 
-// Magnifies every column (rows from the horizon, `width` columns) by m >= 1.
-std::vector<int16_t> Magnify(const std::vector<int16_t>& img, int width, int height, double m,
-                             const std::string& model) {
-  if (m == 1.0) return img;
-  const auto taps = MagnifyTaps(height, m, model);
-  std::vector<int16_t> out(img.size());
-  for (int u = 0; u < height; ++u) {
-    const MagnifyTap t = taps[u];
-    const int16_t* r0 = &img[size_t(t.i0) * width];
-    const int16_t* r1 = &img[size_t(t.i1) * width];
-    int16_t* dst = &out[size_t(u) * width];
-    for (int c = 0; c < width; ++c) dst[c] = static_cast<int16_t>((r0[c] * (256 - t.w1) + r1[c] * t.w1 + 128) >> 8);
-  }
-  return out;
-}
+// One side of one scale: `rows` rows from the horizon, `width` columns, and the norms of the
+// columns as compared (magnified where the side is the magnified one).
+struct Side {
+  int rows = 0;
+  std::vector<float> v;      // rows x width
+  std::vector<float> norms;  // width
+};
 
-std::vector<float> ColumnNorms(const std::vector<int16_t>& img, int width, int height, int64_t& max_norm2) {
-  std::vector<int32_t> n2(width, 0);
-  for (int u = 0; u < height; ++u)
-    for (int c = 0; c < width; ++c) n2[c] += int32_t(img[size_t(u) * width + c]) * img[size_t(u) * width + c];
+// Norms of the columns of img (height rows) magnified by the taps, summed in row order.
+std::vector<float> MagnifiedNorms(const std::vector<float>& img, int width, const std::vector<MagnifyTap>& taps,
+                                  double& max_norm2) {
+  std::vector<float> n2(width, 0.0f);
+  for (const MagnifyTap& t : taps) {
+    const float* r0 = &img[size_t(t.i0) * width];
+    const float* r1 = &img[size_t(t.i1) * width];
+    const float s0 = 1.0f - t.t;
+    for (int c = 0; c < width; ++c) {
+      float x = s0 * r0[c];
+      x = x + t.t * r1[c];
+      n2[c] = n2[c] + x * x;
+    }
+  }
   std::vector<float> norms(width);
   for (int c = 0; c < width; ++c) {
-    max_norm2 = std::max<int64_t>(max_norm2, n2[c]);
-    norms[c] = std::sqrt(static_cast<float>(n2[c]));
+    max_norm2 = std::max(max_norm2, double(n2[c]));
+    norms[c] = std::sqrt(n2[c]);
   }
   return norms;
 }
 
-// The two sides of every scale: A (snapshot, magnified when σ < 1) and B (current, magnified
-// when σ > 1), rows from the horizon, with their column norms.
+// The dot product of a magnified column M·b with a column a equals (Mᵀ·a)·b, and Mᵀ·a (the
+// other column "folded" onto the unmagnified axis) has only about height/m non-zero rows: the
+// dot products of scale σ cost min(σ, 1/σ) of a full column, 63% of the work saved over the
+// paper's scale set. fold[v] = Σ_u M[u][v]·a[u], accumulated in row order u.
+Side Fold(const std::vector<float>& img, int width, const std::vector<MagnifyTap>& taps) {
+  Side side;
+  for (const MagnifyTap& t : taps) side.rows = std::max(side.rows, t.i1 + 1);
+  side.v.assign(size_t(side.rows) * width, 0.0f);
+  for (size_t u = 0; u < taps.size(); ++u) {
+    const MagnifyTap& t = taps[u];
+    const float* src = &img[u * width];
+    float* d0 = &side.v[size_t(t.i0) * width];
+    float* d1 = &side.v[size_t(t.i1) * width];
+    const float s0 = 1.0f - t.t;
+    for (int c = 0; c < width; ++c) d0[c] = d0[c] + s0 * src[c];
+    for (int c = 0; c < width; ++c) d1[c] = d1[c] + t.t * src[c];
+  }
+  return side;
+}
+
+// The first `rows` rows of img; with norms of the whole columns when asked.
+Side Plain(const std::vector<float>& img, int width, int rows, double* max_norm2) {
+  Side side{rows, std::vector<float>(img.begin(), img.begin() + size_t(rows) * width), {}};
+  if (max_norm2) {
+    std::vector<MagnifyTap> identity(img.size() / width);
+    for (size_t u = 0; u < identity.size(); ++u) identity[u] = {int(u), int(u), 0.0f};
+    side.norms = MagnifiedNorms(img, width, identity, *max_norm2);
+  }
+  return side;
+}
+
+// The two sides of every scale, rows from the horizon. σ > 1: the current column is magnified,
+// so A = the snapshot folded by σ, B = the current's first rows; σ < 1 the other way round.
+// Both sides of a scale have the same number of rows (the folded side's).
 struct ScaleSides {
-  std::vector<std::vector<int16_t>> a, b;
-  std::vector<std::vector<float>> na, nb;
-  int64_t max_norm2 = 0;
+  std::vector<Side> a, b;
+  double max_norm2 = 0.0;
 };
 
 ScaleSides MakeSides(const Panorama& snapshot, const Panorama& current, const MinWarpGeometry& g) {
@@ -98,29 +123,45 @@ ScaleSides MakeSides(const Panorama& snapshot, const Panorama& current, const Mi
   const auto cur = QuantizeFromHorizon(current);
   ScaleSides sides;
   for (double sigma : g.scale_set.scales) {
-    sides.a.push_back(sigma < 1.0 ? Magnify(snap, W, H, 1.0 / sigma, g.elevation_model) : snap);
-    sides.b.push_back(sigma > 1.0 ? Magnify(cur, W, H, sigma, g.elevation_model) : cur);
-    sides.na.push_back(ColumnNorms(sides.a.back(), W, H, sides.max_norm2));
-    sides.nb.push_back(ColumnNorms(sides.b.back(), W, H, sides.max_norm2));
+    if (sigma == 1.0) {
+      sides.a.push_back(Plain(snap, W, H, &sides.max_norm2));
+      sides.b.push_back(Plain(cur, W, H, &sides.max_norm2));
+      continue;
+    }
+    const bool current_magnified = sigma > 1.0;
+    const auto taps = MagnifyTaps(H, current_magnified ? sigma : 1.0 / sigma, g.elevation_model);
+    const auto& magnified = current_magnified ? cur : snap;
+    const auto& other = current_magnified ? snap : cur;
+    Side folded = Fold(other, W, taps);
+    folded.norms = Plain(other, W, H, &sides.max_norm2).norms;
+    Side kept = Plain(magnified, W, folded.rows, nullptr);
+    kept.norms = MagnifiedNorms(magnified, W, taps, sides.max_norm2);
+    if (current_magnified) {
+      sides.a.push_back(std::move(folded));
+      sides.b.push_back(std::move(kept));
+    } else {
+      sides.a.push_back(std::move(kept));
+      sides.b.push_back(std::move(folded));
+    }
   }
   return sides;
 }
 
-// Plain scalar loops over (s, i, j) in natural order.
+// Plain scalar loops over (s, i, j) in natural order; the dot product as fused multiply-adds in
+// row order, the order every implementation uses.
 void BuildReference(const ScaleSides& sides, const MinWarpOptions& options, float units_per_j2, ScalePlaneStack& out) {
-  const int W = out.width(), H = out.height(), n = out.steps_alpha(), R = out.row_length();
+  const int W = out.width(), n = out.steps_alpha(), R = out.row_length();
   const float w = static_cast<float>(options.w), w1 = static_cast<float>(1.0 - options.w);
   for (int s = 0; s < out.num_scales(); ++s) {
-    const auto& a = sides.a[s];
-    const auto& b = sides.b[s];
+    const Side& a = sides.a[s];
+    const Side& b = sides.b[s];
     for (int i = 0; i < W; ++i) {
       for (int j = 0; j < W; ++j) {
-        int32_t g = 0;
-        for (int u = 0; u < H; ++u) g += int32_t(a[size_t(u) * W + i]) * b[size_t(u) * W + j];
+        float g = 0.0f;
+        for (int u = 0; u < a.rows; ++u) g = std::fma(a.v[size_t(u) * W + i], b.v[size_t(u) * W + j], g);
         const int d = (j - i + W) % W;
         int16_t* row = out.MutableRow(s, d, i % out.cols_per_alpha());
-        const int16_t v = internal::QuantizedJ2(sides.na[s][i], sides.nb[s][j], static_cast<float>(g), w, w1,
-                                                units_per_j2);
+        const int16_t v = internal::QuantizedJ2(a.norms[i], b.norms[j], g, w, w1, units_per_j2);
         for (int k = i / out.cols_per_alpha(); k < R; k += n) row[k] = v;
       }
     }
@@ -134,8 +175,11 @@ struct PermutedScale {
   std::vector<float> a, b, na, nb;
 };
 
-PermutedScale Permute(const ScaleSides& sides, int s, int W, int H, int q, int n) {
+PermutedScale Permute(const ScaleSides& sides, int s, int W, int q, int n) {
   const int KA = RoundUp(n, 8), KB = 2 * n + 16;
+  const Side& A = sides.a[s];
+  const Side& B = sides.b[s];
+  const int H = A.rows;
   PermutedScale p;
   p.a.assign(size_t(H) * q * KA, 0.0f);
   p.b.assign(size_t(H) * q * KB, 0.0f);
@@ -149,14 +193,14 @@ PermutedScale Permute(const ScaleSides& sides, int s, int W, int H, int q, int n
     float* pna = &p.na[size_t(r) * KA];
     float* pnb = &p.nb[size_t(r) * KB];
     for (int k = 0, c = r; k < n; ++k, c += q) {
-      pna[k] = sides.na[s][c];
-      pnb[k] = sides.nb[s][c];
+      pna[k] = A.norms[c];
+      pnb[k] = B.norms[c];
     }
     extend(pnb);
   }
   for (int u = 0; u < H; ++u) {
-    const int16_t* a = &sides.a[s][size_t(u) * W];
-    const int16_t* b = &sides.b[s][size_t(u) * W];
+    const float* a = &A.v[size_t(u) * W];
+    const float* b = &B.v[size_t(u) * W];
     for (int r = 0; r < q; ++r) {
       float* pa = &p.a[(size_t(u) * q + r) * KA];
       float* pb = &p.b[(size_t(u) * q + r) * KB];
@@ -184,7 +228,7 @@ void BlockPortable(const BlockArgs& x, int16_t* const* rows) {
     const float* a = &x.p->a[(size_t(u) * x.q + x.r) * x.KA + x.kb];
     const float* b = &x.p->b[(size_t(u) * x.q + x.rr) * x.KB + x.kb + x.e0 + x.g0];
     for (int t = 0; t < 8; ++t)
-      for (int l = 0; l < 8; ++l) acc[t][l] += a[l] * b[t + l];
+      for (int l = 0; l < 8; ++l) acc[t][l] = std::fma(a[l], b[t + l], acc[t][l]);
   }
   const float* na = &x.p->na[size_t(x.r) * x.KA + x.kb];
   const float* nb = &x.p->nb[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
@@ -199,8 +243,7 @@ MEANDER_TARGET_AVX2 void BlockAvx2(const BlockArgs& x, int16_t* const* rows) {
   const float* a = &x.p->a[size_t(x.r) * x.KA + x.kb];
   const float* b = &x.p->b[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
   const size_t sa = size_t(x.q) * x.KA, sb = size_t(x.q) * x.KB;
-  // Products of integers below 256 summed below 2^24: exact, so the fused multiply-add gives the
-  // same bits as the scalar loops.
+  // Fused multiply-adds in row order, as in the scalar loops: the same bits.
   for (int u = 0; u < x.H; ++u, a += sa, b += sb) {
     const __m256 va = _mm256_loadu_ps(a);
     acc0 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 0), acc0);
@@ -239,11 +282,11 @@ MEANDER_TARGET_AVX2 void BlockAvx2(const BlockArgs& x, int16_t* const* rows) {
 
 void BuildFast(const ScaleSides& sides, const MinWarpOptions& options, float units_per_j2, bool avx2,
                ScalePlaneStack& out) {
-  const int W = out.width(), H = out.height(), q = out.cols_per_alpha(), n = out.steps_alpha(), R = out.row_length();
+  const int W = out.width(), q = out.cols_per_alpha(), n = out.steps_alpha(), R = out.row_length();
   const int KA = RoundUp(n, 8), KB = 2 * n + 16;
   for (int s = 0; s < out.num_scales(); ++s) {
-    const PermutedScale p = Permute(sides, s, W, H, q, n);
-    BlockArgs x{&p, H, q, KA, KB, 0, 0, 0, 0, 0, 0, static_cast<float>(options.w),
+    const PermutedScale p = Permute(sides, s, W, q, n);
+    BlockArgs x{&p, sides.a[s].rows, q, KA, KB, 0, 0, 0, 0, 0, 0, static_cast<float>(options.w),
                 static_cast<float>(1.0 - options.w), units_per_j2};
     for (int r = 0; r < q; ++r) {
       for (int dr = 0; dr < q; ++dr) {
@@ -391,7 +434,7 @@ void BuildScalePlanesInto(const Panorama& snapshot, const Panorama& current, con
   // J² never exceeds the larger squared column norm (eq. 2 with non-negative pixels), so this
   // unit never saturates; an all-black pair gives an all-zero table.
   const float units_per_j2 = sides.max_norm2 > 0 ? 32767.0f / static_cast<float>(sides.max_norm2) : 0.0f;
-  const double j2_per_unit = sides.max_norm2 > 0 ? static_cast<double>(sides.max_norm2) / 32767.0 : 0.0;
+  const double j2_per_unit = sides.max_norm2 > 0 ? double(1.0f / units_per_j2) : 0.0;
   out.Reset(snapshot.width, snapshot.height, geometry, j2_per_unit);
   if (options.implementation == "reference") {
     BuildReference(sides, options, units_per_j2, out);

@@ -10,11 +10,16 @@
 // (u + 0.5)/m ("linear", the paper) or atan(tan((u + 0.5)°)/m) ("tangent"), m the magnification,
 // linearly interpolated, clamped at the bottom row.
 //
-// Integer arithmetic, so that every implementation produces the same bytes: pixels are rounded
-// to 0..255 and magnified columns rounded to integers again; dot products of such columns are
-// exact in int32 and in float (every partial sum stays below 2^24 for height <= 256). J² is
-// evaluated in float by one fixed sequence of operations (no contraction) and stored as int16
-// in 0..32767 units of max‖column‖² / 32767 (J² never exceeds the larger squared column norm).
+// The dot product of a magnified column M·b with a column a is computed as (Mᵀ·a)·b: the other
+// column folded onto the unmagnified axis has only about H/m non-zero rows, so scale σ costs
+// min(σ, 1/σ) of a full column (5.65 instead of 9 column lengths for the paper's set).
+//
+// One fixed order of float operations, so that every implementation produces the same bytes:
+// pixels rounded to 0..255, the folding and the norms computed by shared code, each dot product
+// as fused multiply-adds in row order (std::fma in the scalar code, vfmadd in the AVX2 code),
+// J² by one fixed sequence without contraction (the module builds with -ffp-contract=off), and
+// stored as int16 in 0..32767 units of max‖column‖² / 32767 (J² never exceeds the larger
+// squared column norm, so nothing saturates).
 //
 // Layout (chosen for the vectorised search): value (s, i, j) is stored at row (s, d, r) and
 // position k, where d = (j − i) mod W, i = k·q + r, q = W / steps_alpha; each row holds its
