@@ -36,8 +36,10 @@ TEST(PartExperiment, ShortPartWithNoiseModelHomingKeepsParallelLanes) {
                 static_cast<unsigned long long>(r.seed), r.measures.posdiff, r.measures.lanedev,
                 r.measures.fitdev, r.measures.fitangdev, r.nodes.size());
   }
-  EXPECT_LT(lanedev, 0.04);
-  EXPECT_LT(fitdev, 0.02);
+  // The bounds for 14 lanes over 20 seeds (lanedev <= 0.03 m, fitdev <= 0.015 m) on a
+  // short part and 3 seeds (the many-seed run is `meander part`, docs/RESULTS.md).
+  EXPECT_LT(lanedev, 0.03);
+  EXPECT_LT(fitdev, 0.015);
 }
 
 TEST(PartExperiment, ResultsDoNotDependOnTheThreadCount) {
@@ -52,6 +54,59 @@ TEST(PartExperiment, ResultsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(one[i].true_path.back().x, two[i].true_path.back().x);
   }
   EXPECT_NE(one[0].measures.posdiff, one[1].measures.posdiff);
+}
+
+}  // namespace
+}  // namespace meander::eval
+
+namespace meander::eval {
+namespace {
+
+TEST(PartExperiment, WithoutNoiseThePartDrivesExactParallelLanes) {
+  // No wheel noise, perfect homing: the meander of §4.1 exactly — lanes of equal length, 0.3 m
+  // apart, straight, nothing hit, and the estimate equal to the truth.
+  const world::FloorPlan plan = world::MakeRectangleRoom(2.55, 4.55, 8.0, 0.02);
+  PartExperimentConfig c;
+  c.start = {0.3, 0.3, 0.0};
+  c.sim.noise.eta_left = c.sim.noise.eta_right = c.sim.noise.epsilon = 0.0;
+  c.filter.k_odo = c.filter.k_odo_first_lane = 0.0;
+  sim::NoiseModelHomingOptions perfect;
+  perfect.sigma_home = perfect.sigma_compass = 0.0;
+  const PartRunResult r = RunPartExperiment(plan, c, 1, NoiseModelHomingFactory(perfect), nullptr);
+  EXPECT_EQ(r.end_reason, "max_lanes");
+  EXPECT_EQ(r.lanes, 14);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.measures.posdiff, 0.02);  // range noise (0.01 m) on the first lane only
+  EXPECT_LT(r.measures.lanedev, 0.01);
+  EXPECT_LT(r.measures.fitdev, 0.003);
+  EXPECT_LT(r.measures.fitangdev, 0.01);
+  // 14 lanes of 0.3 m stack up along y: the last lane's nodes are 13 x 0.3 m above the first.
+  EXPECT_NEAR(r.nodes.back().truth.y - r.nodes.front().truth.y, 13 * 0.3, 0.03);
+  // Every lane ends before the front of the body comes within 0.3 m of the wall (§8.3).
+  for (const NodeRecord& n : r.nodes) {
+    if (n.lane == 0) continue;  // lane 0 starts at the dock
+    EXPECT_GT(n.truth.x, 0.165 + 0.3 - 0.11);
+    EXPECT_LT(n.truth.x, 2.55 - 0.165 - 0.3 + 0.01);
+  }
+}
+
+TEST(PartExperiment, OdometryOnlyStillDrivesThePlannedMeanderInTheBelief) {
+  // §8.1 / Fig. 10: k_odo = 0 and no correction: every particle identical, the estimate is the
+  // planned meander, the truth drifts away.
+  const world::FloorPlan plan = world::MakeRectangleRoom(10.0, 10.0, 2.5, 0.05);
+  PartExperimentConfig c;
+  c.start = {7.0, 3.0, kPi / 2};
+  c.filter.k_odo = c.filter.k_odo_first_lane = 0.0;
+  c.part.corrections = false;
+  c.part.max_lanes = 4;
+  const PartRunResult r = RunPartExperiment(plan, c, 3, NoiseModelHomingFactory({}), nullptr);
+  EXPECT_EQ(r.homing_calls, 0);
+  EXPECT_EQ(r.lanes, 4);
+  EXPECT_GT(r.measures.posdiff, 0.1);
+  for (const NodeRecord& n : r.nodes) {
+    EXPECT_NEAR(n.cloud.PositionCovariance().norm(), 0.0, 1e-12);
+    EXPECT_NEAR(n.cloud.HeadingSpread(), 0.0, 1e-6);
+  }
 }
 
 }  // namespace
