@@ -13,6 +13,8 @@
 namespace meander::world {
 namespace {
 
+constexpr uint8_t kSolidBit = 0x80;
+
 void CheckRange(const char* key, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi))
     throw InputError("", std::string("renderer.") + key,
@@ -29,12 +31,9 @@ void Validate(const RendererOptions& o) {
   CheckRange("camera_height", o.camera_height, 0.0, 100.0);
 }
 
-// Chebyshev (L-infinity) distance in cells from every cell to the nearest cell with spans, by the
-// classic two-pass chamfer sweep with unit weights on all 8 neighbours (exact for L-infinity).
-std::vector<uint8_t> ClearanceField(const FloorPlan& plan) {
-  const int w = plan.grid.width, h = plan.grid.height;
-  std::vector<uint8_t> d(plan.grid.size());
-  for (size_t i = 0; i < d.size(); ++i) d[i] = plan.span_begin[i] == plan.span_begin[i + 1] ? 255 : 0;
+// Two-pass chamfer sweep with unit weights on all 8 neighbours: the exact Chebyshev
+// (L-infinity) distance in cells from every cell to the nearest seed (d == 0), capped at 127.
+void ChebyshevDistance(int w, int h, std::vector<uint8_t>& d) {
   auto relax = [&](int c, int r, int nc, int nr) {
     if (nc < 0 || nr < 0 || nc >= w || nr >= h) return;
     uint8_t& here = d[size_t(r) * w + c];
@@ -55,14 +54,47 @@ std::vector<uint8_t> ClearanceField(const FloorPlan& plan) {
       relax(c, r, c, r + 1);
       relax(c, r, c - 1, r + 1);
     }
-  return d;
+}
+
+// The skip field (see the header): for a free cell, its Chebyshev distance to the nearest cell
+// with spans; for a cell with spans, kSolidBit | its Chebyshev distance to the nearest cell
+// whose span list differs (out-of-grid counts as different). Both capped at 127.
+std::vector<uint8_t> SkipField(const FloorPlan& plan) {
+  const int w = plan.grid.width, h = plan.grid.height;
+  const size_t n = plan.grid.size();
+  auto has_spans = [&](size_t i) { return plan.span_begin[i] != plan.span_begin[i + 1]; };
+  auto same_spans = [&](size_t a, size_t b) {
+    const auto sa = plan.Spans(a), sb = plan.Spans(b);
+    if (sa.size() != sb.size()) return false;
+    for (size_t k = 0; k < sa.size(); ++k)
+      if (sa[k].z_min != sb[k].z_min || sa[k].z_max != sb[k].z_max) return false;
+    return true;
+  };
+  std::vector<uint8_t> empty(n), run(n);
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const size_t i = size_t(r) * w + c;
+      empty[i] = has_spans(i) ? 0 : 127;
+      bool boundary = false;
+      for (int dr = -1; dr <= 1 && !boundary; ++dr)
+        for (int dc = -1; dc <= 1 && !boundary; ++dc) {
+          const int nr = r + dr, nc = c + dc;
+          boundary = nr < 0 || nc < 0 || nr >= h || nc >= w || !same_spans(i, size_t(nr) * w + nc);
+        }
+      run[i] = boundary ? 0 : 127;
+    }
+  ChebyshevDistance(w, h, empty);
+  ChebyshevDistance(w, h, run);
+  std::vector<uint8_t> field(n);
+  for (size_t i = 0; i < n; ++i) field[i] = has_spans(i) ? static_cast<uint8_t>(kSolidBit | run[i]) : empty[i];
+  return field;
 }
 
 }  // namespace
 
 PanoramicRenderer::PanoramicRenderer(const FloorPlan& plan, const RendererOptions& options)
     : plan_(plan), options_((Validate(options), options)), texture_(plan.texture, options.texture_grid) {
-  clearance_ = ClearanceField(plan);
+  skip_ = SkipField(plan);
   const int m = options_.height * options_.samples_elevation;
   tangents_.resize(m);
   for (int i = 0; i < m; ++i) {
@@ -155,14 +187,18 @@ void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
       GridRayTraversal ray(grid, ox, oy, dx, dy, t_far);
       while (ray.valid()) {
         const size_t cell = ray.index();
-        const uint8_t clearance = clearance_[cell];
-        if (clearance >= 3) {
-          ray.SkipTo(ray.t_enter() + (clearance - 1) * res, dx, dy);
+        const uint8_t skip = skip_[cell];
+        if (skip >= 3 && skip < kSolidBit) {  // free, at least 3 cells from anything solid
+          ray.SkipTo(ray.t_enter() + (skip - 1) * res, dx, dy);
           continue;
         }
-        if (clearance == 0) {
+        if (skip & kSolidBit) {
+          // Deep inside a run of cells with this same span list, the ray stays in the run for
+          // (run - 1) cells: treat that whole stretch as one cell (see the header).
+          const int run = skip & ~kSolidBit;
           // Near face of the cell; a camera inside a solid cell sees it at (almost) zero range.
-          const double te = std::max(ray.t_enter(), 1e-9), tx = ray.t_exit();
+          const double te = std::max(ray.t_enter(), 1e-9);
+          const double tx = run >= 3 ? ray.t_enter() + (run - 1) * res : ray.t_exit();
           if (hc + tangents_[lowest] * te > z_top_) break;  // every empty sample passes above everything
           for (uint32_t k = span_begin[cell]; k < span_begin[cell + 1]; ++k) {
             const double z0 = spans[k].z_min, z1 = spans[k].z_max;
@@ -170,13 +206,15 @@ void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
             // Sample with tangent T meets the span inside the cell iff hc + T*te <= z1 and
             // hc + T*tx >= z0 (the ray rises monotonically through the cell). Those with
             // hc + T*te >= z0 enter through the near face, the others rise in through the bottom.
-            if (z1 - hc < tangents_[lowest] * te) continue;  // passes above the span (all lower samples are filled)
-            const int i_hi = UpperIndex((z1 - hc) / te);
-            int i_lo = lowest, i_face = lowest;
-            if (z0 > hc) {
-              i_lo = std::max(lowest, LowerIndex((z0 - hc) / tx));
-              i_face = std::max(i_lo, LowerIndex((z0 - hc) / te));
-            }
+            // Cheapest rejection first: the first still-empty sample at or above the span's lowest
+            // possible tangent must lie below its highest one, or the span adds nothing (the usual
+            // case inside a table top or a thick wall once its front cell has been drawn).
+            const double z0_rel = z0 - hc, z1_rel = z1 - hc;
+            const int first = open_from(z0_rel > 0.0 ? std::max(lowest, LowerIndex(z0_rel / tx)) : lowest);
+            if (first >= m || tangents_[first] * te > z1_rel) continue;
+            const int i_hi = UpperIndex(z1_rel / te);
+            const int i_lo = first;
+            const int i_face = z0_rel > 0.0 ? std::max(i_lo, LowerIndex(z0_rel / te)) : i_lo;
             const int under_end = std::min(i_face, i_hi);
             for (int i = open_from(i_lo); i < under_end; i = open_from(i + 1)) {
               const double tan_el = tangents_[i];
@@ -191,7 +229,7 @@ void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
               const SolidTexture::VerticalLine line = texture_.LineAt(ox + te * dx, oy + te * dy);
               SolidTexture::LineCursor cursor(texture_, line);
               for (; i < i_hi; i = open_from(i + 1)) {
-                value[i] = cursor.At(hc + tangents_[i] * te);
+                value[i] = cursor.AtUnclamped(hc + tangents_[i] * te);
                 next_open[i] = i + 1;
                 --remaining;
               }
@@ -199,6 +237,10 @@ void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
           }
           if (remaining == 0) break;
           lowest = open_from(lowest);
+          if (run >= 3) {
+            ray.SkipTo(tx, dx, dy);
+            continue;
+          }
         }
         ray.Next();
       }
@@ -207,7 +249,8 @@ void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
         for (int e = 0; e < se; ++e) row_sum[b] += *v++;
     }
     const int c = (j - shift + w) % w;
-    for (int b = 0; b < h; ++b) out->at(h - 1 - b, c) = static_cast<float>(row_sum[b] * inv_samples);
+    // Texture samples are averaged unclamped; the pixel is clamped once (a saturating sensor).
+    for (int b = 0; b < h; ++b) out->at(h - 1 - b, c) = std::clamp(static_cast<float>(row_sum[b] * inv_samples), 0.0f, 255.0f);
   }
   if (options_.low_pass) GaussianLowPass(*out, options_.low_pass_cutoff);
 }

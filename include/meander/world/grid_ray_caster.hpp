@@ -25,26 +25,35 @@ class GridRayTraversal {
   // A ray from (ox, oy) along (dx, dy) (need not be unit; t is then in units of its length), up
   // to parameter t_max. When the origin lies outside the grid the ray is clipped to it.
   GridRayTraversal(const GridGeometry& grid, double ox, double oy, double dx, double dy, double t_max)
-      : grid_(&grid), ox_(ox), oy_(oy), t_max_(t_max) {
+      : width_(grid.width), height_(grid.height), t_max_(t_max), ox_(ox), oy_(oy) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    inv_dx_ = dx != 0.0 ? 1.0 / dx : kInf;
+    res_ = grid.resolution;
     inv_res_ = 1.0 / grid.resolution;
-    inv_dy_ = dy != 0.0 ? 1.0 / dy : kInf;
+    gx0_ = grid.origin_x;
+    gy0_ = grid.origin_y;
     step_x_ = dx > 0.0 ? 1 : (dx < 0.0 ? -1 : 0);
     step_y_ = dy > 0.0 ? 1 : (dy < 0.0 ? -1 : 0);
+    // A direction component of zero never crosses a boundary: its next crossing is +inf, made
+    // branch-free by a zero inverse plus an infinite offset.
+    inv_dx_ = step_x_ != 0 ? 1.0 / dx : 0.0;
+    inv_dy_ = step_y_ != 0 ? 1.0 / dy : 0.0;
+    add_x_ = step_x_ != 0 ? 0.0 : kInf;
+    add_y_ = step_y_ != 0 ? 0.0 : kInf;
+    // Boundary k in x lies at origin_x + k*res; the next one ahead of cell col is col + (dx > 0).
+    far_x_ = step_x_ > 0 ? 1 : 0;
+    far_y_ = step_y_ > 0 ? 1 : 0;
     // Clip [0, t_max] to the grid's box (slab method).
     double t0 = 0.0, t1 = t_max;
-    if (!Clip(ox, dx, grid.origin_x, grid.x_max(), &t0, &t1) || !Clip(oy, dy, grid.origin_y, grid.y_max(), &t0, &t1) ||
-        grid.width <= 0 || grid.height <= 0) {
+    if (grid.width <= 0 || grid.height <= 0 || !Clip(ox, dx, grid.origin_x, grid.x_max(), &t0, &t1) ||
+        !Clip(oy, dy, grid.origin_y, grid.y_max(), &t0, &t1)) {
       valid_ = false;
       return;
     }
     const double px = ox + t0 * dx, py = oy + t0 * dy;
-    col_ = std::clamp(static_cast<int>(std::floor((px - grid.origin_x) / grid.resolution)), 0, grid.width - 1);
-    row_ = std::clamp(static_cast<int>(std::floor((py - grid.origin_y) / grid.resolution)), 0, grid.height - 1);
+    col_ = std::clamp(static_cast<int>(std::floor((px - grid.origin_x) * inv_res_)), 0, grid.width - 1);
+    row_ = std::clamp(static_cast<int>(std::floor((py - grid.origin_y) * inv_res_)), 0, grid.height - 1);
     t_enter_ = t0;
-    UpdateNextX();
-    UpdateNextY();
+    UpdateNext();
     valid_ = t_enter_ <= t_max_;
   }
 
@@ -52,48 +61,40 @@ class GridRayTraversal {
   bool valid() const { return valid_; }
   int col() const { return col_; }
   int row() const { return row_; }
-  size_t index() const { return size_t(row_) * grid_->width + col_; }
+  size_t index() const { return size_t(row_) * size_t(width_) + size_t(col_); }
   double t_enter() const { return t_enter_; }
   // Where the ray leaves the current cell (may exceed t_max).
   double t_exit() const { return std::min(t_next_x_, t_next_y_); }
 
   // Advances to the next cell along the ray. On a tie (the ray passes exactly through a corner)
-  // x steps first; the diagonal neighbour is visited on the next call.
+  // x steps first; the diagonal neighbour is visited on the next call. Written without
+  // data-dependent branches (selects instead): the x-or-y choice is unpredictable for oblique
+  // rays, and this loop is the renderer's inner loop.
   void Next() {
-    if (t_next_x_ <= t_next_y_) {
-      t_enter_ = t_next_x_;
-      col_ += step_x_;
-      if (col_ < 0 || col_ >= grid_->width) valid_ = false;
-      UpdateNextX();
-    } else {
-      t_enter_ = t_next_y_;
-      row_ += step_y_;
-      if (row_ < 0 || row_ >= grid_->height) valid_ = false;
-      UpdateNextY();
-    }
-    if (t_enter_ > t_max_) valid_ = false;
+    const bool along_x = t_next_x_ <= t_next_y_;
+    t_enter_ = along_x ? t_next_x_ : t_next_y_;
+    col_ += along_x ? step_x_ : 0;
+    row_ += along_x ? 0 : step_y_;
+    UpdateNext();
+    valid_ = static_cast<unsigned>(col_) < static_cast<unsigned>(width_) &&
+             static_cast<unsigned>(row_) < static_cast<unsigned>(height_) && t_enter_ <= t_max_;
   }
 
-  // Jumps forward to parameter t (> t_enter), skipping the cells in between. For empty-space
-  // skipping: the caller guarantees that the skipped cells do not matter.
+  // Jumps forward to parameter t (> t_enter) along direction (dx, dy) (the constructor's),
+  // skipping the cells in between. For empty-space skipping: the caller guarantees that the
+  // skipped cells do not matter.
   void SkipTo(double t, double dx, double dy) {
-    if (t > t_max_) {
-      valid_ = false;
-      return;
-    }
-    const double px = ox_ + t * dx, py = oy_ + t * dy;
-    const double gx = (px - grid_->origin_x) * inv_res_, gy = (py - grid_->origin_y) * inv_res_;
-    if (!(gx >= 0.0 && gy >= 0.0 && gx < grid_->width && gy < grid_->height)) {
+    const double gx = (ox_ + t * dx - gx0_) * inv_res_, gy = (oy_ + t * dy - gy0_) * inv_res_;
+    if (!(t <= t_max_ && gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_)) {
       valid_ = false;
       return;
     }
     // Non-negative here, so truncation is floor. (The cell may be off by one at a boundary;
     // the caller only skips into empty space, where that cannot change what is seen.)
-    col_ = std::min(static_cast<int>(gx), grid_->width - 1);
-    row_ = std::min(static_cast<int>(gy), grid_->height - 1);
+    col_ = std::min(static_cast<int>(gx), width_ - 1);
+    row_ = std::min(static_cast<int>(gy), height_ - 1);
     t_enter_ = t;
-    UpdateNextX();
-    UpdateNextY();
+    UpdateNext();
   }
 
  private:
@@ -105,19 +106,16 @@ class GridRayTraversal {
     *t1 = std::min(*t1, b);
     return *t0 <= *t1;
   }
-  void UpdateNextX() {
-    t_next_x_ = step_x_ == 0 ? std::numeric_limits<double>::infinity()
-                             : (grid_->origin_x + (col_ + (step_x_ > 0)) * grid_->resolution - ox_) * inv_dx_;
-  }
-  void UpdateNextY() {
-    t_next_y_ = step_y_ == 0 ? std::numeric_limits<double>::infinity()
-                             : (grid_->origin_y + (row_ + (step_y_ > 0)) * grid_->resolution - oy_) * inv_dy_;
+  void UpdateNext() {
+    t_next_x_ = (gx0_ + (col_ + far_x_) * res_ - ox_) * inv_dx_ + add_x_;
+    t_next_y_ = (gy0_ + (row_ + far_y_) * res_ - oy_) * inv_dy_ + add_y_;
   }
 
-  const GridGeometry* grid_;
-  double ox_, oy_, t_max_;
-  double inv_dx_ = 0.0, inv_dy_ = 0.0, inv_res_ = 1.0;
-  int step_x_ = 0, step_y_ = 0;
+  int width_, height_;
+  double t_max_, ox_, oy_;
+  double res_ = 1.0, inv_res_ = 1.0, gx0_ = 0.0, gy0_ = 0.0;
+  double inv_dx_ = 0.0, inv_dy_ = 0.0, add_x_ = 0.0, add_y_ = 0.0;
+  int step_x_ = 0, step_y_ = 0, far_x_ = 0, far_y_ = 0;
   int col_ = 0, row_ = 0;
   double t_enter_ = 0.0, t_next_x_ = 0.0, t_next_y_ = 0.0;
   bool valid_ = true;

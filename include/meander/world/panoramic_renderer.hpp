@@ -19,9 +19,13 @@
 // that lattice rolled by the heading's whole number of columns. Turning the camera by k columns
 // (k degrees at W = 360) therefore rolls the image by exactly k columns, bit for bit.
 //
-// Speed: the per-column direction tables and elevation tangents are precomputed; empty space is
-// skipped with a Chebyshev distance field (a ray in a free cell d cells from any solid cell can
-// jump (d-1) cells without missing anything), and the texture is a trilinear grid lookup.
+// Speed: elevation tangents are precomputed, and most cells are jumped over with two Chebyshev
+// distance fields. A ray in a free cell d cells (L-infinity) from any solid cell can jump d-1
+// cells without missing anything. A ray in a solid cell d cells from any cell with a different
+// span list stays among identical cells for d-1 cells: that stretch is handled as one cell
+// (entered at its near face, left d-1 cells later), which is exact — a sample that passes
+// above a span at the near face stays above it, and the underside of a table top is seen over
+// the whole stretch. Texture runs up a wall face share one horizontal interpolation.
 
 #include <cstddef>  // before panorama.hpp, which uses size_t without including it
 #include <cstdint>
@@ -79,7 +83,7 @@ class PanoramicRenderer {
   const FloorPlan& plan_;
   RendererOptions options_;
   SolidTexture texture_;
-  std::vector<uint8_t> clearance_;  // per cell: Chebyshev distance in cells to the nearest cell with spans (capped)
+  std::vector<uint8_t> skip_;       // per cell: how far a ray may jump (see SkipField in the .cpp)
   std::vector<float> tangents_;     // elevation sample tangents, ascending (index 0 lowest)
   std::vector<int> tangent_bucket_; // lookup from a tangent to a nearby sample index
   double bucket_scale_ = 1.0;

@@ -21,6 +21,7 @@
 //
 // Kind "uniform": a constant grey (textureless walls, for geometry tests and ablations).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -71,11 +72,13 @@ class SolidTexture {
   class LineCursor {
    public:
     LineCursor(const SolidTexture& texture, const VerticalLine& line) : tex_(texture), line_(line) {}
-    float At(double z) {
+    float At(double z) { return std::clamp(AtUnclamped(z), 0.0f, 255.0f); }
+    // Without the clamp to [0, 255], for callers that average many samples and clamp once (the
+    // clamp's compare-and-branch is a noticeable share of a panorama's cost).
+    float AtUnclamped(double z) {
       if (tex_.uniform_) return kUniformGrey;
-      const float v = kMeanGrey + layer_[0].At(tex_, line_.column[0], line_.weight[0], z * tex_.inv_voxel1_ + tex_.off1_[2]) +
-                      layer_[1].At(tex_, line_.column[1], line_.weight[1], z * tex_.inv_voxel2_ + tex_.off2_[2]);
-      return v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v);
+      return kMeanGrey + layer_[0].At(tex_, line_.column[0], line_.weight[0], z * tex_.inv_voxel1_ + tex_.off1_[2]) +
+             layer_[1].At(tex_, line_.column[1], line_.weight[1], z * tex_.inv_voxel2_ + tex_.off2_[2]);
     }
 
    private:
