@@ -1,5 +1,6 @@
 #include "meander/world/panorama_low_pass.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <algorithm>
 #include <numbers>
@@ -44,29 +45,41 @@ void CircularConvolve(std::vector<float>& line3, std::vector<float>& acc, const 
 
 }  // namespace
 
-void GaussianLowPass(Panorama& img, double relative_cutoff) {
-  if (img.empty()) return;
-  const int w = img.width, h = img.height;
+PanoramaLowPass::PanoramaLowPass(int width, int height, double relative_cutoff)
+    : width_(width), height_(height) {
   const double s = relative_cutoff * 0.5;  // the maximal frequency is 0.5 cycles per pixel
+  if (width > 0 && height > 0) {
+    kernel_x_ = KernelFromTransfer(width, s);
+    kernel_y_ = KernelFromTransfer(2 * height, s);
+  }
+}
+
+void PanoramaLowPass::Apply(Panorama& img) const {
+  if (img.empty()) return;
+  assert(img.width == width_ && img.height == height_);
+  const int w = width_, h = height_;
   // Horizontal, circular.
-  const std::vector<float> kx = KernelFromTransfer(w, s);
   std::vector<float> line3(3 * size_t(w)), acc(w);
   for (int r = 0; r < h; ++r) {
     for (int rep = 0; rep < 3; ++rep)
       for (int c = 0; c < w; ++c) line3[size_t(rep) * w + c] = img.at(r, c);
-    CircularConvolve(line3, acc, kx);
+    CircularConvolve(line3, acc, kernel_x_);
     for (int c = 0; c < w; ++c) img.at(r, c) = acc[c];
   }
   // Vertical, mirrored: a period of 2h in which sample r and 2h-1-r are equal.
   const int n = 2 * h;
-  const std::vector<float> ky = KernelFromTransfer(n, s);
   std::vector<float> col3(3 * size_t(n)), accv(n);
   for (int c = 0; c < w; ++c) {
     for (int rep = 0; rep < 3; ++rep)
       for (int r = 0; r < n; ++r) col3[size_t(rep) * n + r] = img.at(r < h ? r : n - 1 - r, c);
-    CircularConvolve(col3, accv, ky);
+    CircularConvolve(col3, accv, kernel_y_);
     for (int r = 0; r < h; ++r) img.at(r, c) = accv[r];
   }
+}
+
+void GaussianLowPass(Panorama& img, double relative_cutoff) {
+  if (img.empty()) return;
+  PanoramaLowPass(img.width, img.height, relative_cutoff).Apply(img);
 }
 
 }  // namespace meander::world

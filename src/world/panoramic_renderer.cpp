@@ -95,6 +95,7 @@ std::vector<uint8_t> SkipField(const FloorPlan& plan) {
 PanoramicRenderer::PanoramicRenderer(const FloorPlan& plan, const RendererOptions& options)
     : plan_(plan), options_((Validate(options), options)), texture_(plan.texture, options.texture_grid) {
   skip_ = SkipField(plan);
+  if (options_.low_pass) low_pass_.emplace(options_.width, options_.height, options_.low_pass_cutoff);
   const int m = options_.height * options_.samples_elevation;
   tangents_.resize(m);
   for (int i = 0; i < m; ++i) {
@@ -252,7 +253,7 @@ void PanoramicRenderer::Render(const Pose2& pose, Panorama* out) const {
     // Texture samples are averaged unclamped; the pixel is clamped once (a saturating sensor).
     for (int b = 0; b < h; ++b) out->at(h - 1 - b, c) = std::clamp(static_cast<float>(row_sum[b] * inv_samples), 0.0f, 255.0f);
   }
-  if (options_.low_pass) GaussianLowPass(*out, options_.low_pass_cutoff);
+  if (low_pass_) low_pass_->Apply(*out);
 }
 
 Panorama RenderPanorama(const FloorPlan& plan, const Pose2& camera_pose, const RendererOptions& options) {

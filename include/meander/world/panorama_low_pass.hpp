@@ -10,12 +10,27 @@
 // bottom rows (a period of 2H) so that the horizon row does not mix with the top row.
 
 #include <cstddef>  // before panorama.hpp, which uses size_t without including it
+#include <vector>
 
 #include "meander/core/panorama.hpp"
 
 namespace meander::world {
 
-// relative_cutoff in (0, 1]; values at or above about 3 leave the image practically unchanged.
+// The filter for one image size, with its kernels precomputed (computing them costs about as
+// much as filtering, so a renderer keeps one). relative_cutoff > 0; at about 3 and above the
+// image is practically unchanged.
+class PanoramaLowPass {
+ public:
+  PanoramaLowPass(int width, int height, double relative_cutoff);
+  // image must have the width and height given to the constructor.
+  void Apply(Panorama& image) const;
+
+ private:
+  int width_, height_;
+  std::vector<float> kernel_x_, kernel_y_;  // whole periodic kernels, lengths width and 2*height
+};
+
+// One-off convenience: PanoramaLowPass(image.width, image.height, relative_cutoff).Apply(image).
 void GaussianLowPass(Panorama& image, double relative_cutoff);
 
 }  // namespace meander::world

@@ -29,11 +29,13 @@
 
 #include <cstddef>  // before panorama.hpp, which uses size_t without including it
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "meander/core/panorama.hpp"
 #include "meander/core/pose2.hpp"
 #include "meander/world/floor_plan.hpp"
+#include "meander/world/panorama_low_pass.hpp"
 #include "meander/world/solid_texture.hpp"
 
 namespace meander::world {
@@ -88,6 +90,7 @@ class PanoramicRenderer {
   std::vector<int> tangent_bucket_; // lookup from a tangent to a nearby sample index
   double bucket_scale_ = 1.0;
   double z_top_ = 0.0;              // highest span top in the plan [m]
+  std::optional<PanoramaLowPass> low_pass_;
 };
 
 // Convenience for a single view: builds a PanoramicRenderer (texture included) and renders.
