@@ -64,12 +64,12 @@ void Search(benchmark::State& state, bool windowed) {
 void BM_SearchWindow(benchmark::State& state) { Search(state, true); }
 void BM_SearchFull(benchmark::State& state) { Search(state, false); }
 
-void BM_HomePairWindow(benchmark::State& state) {
+void HomePair(benchmark::State& state, bool windowed) {
   const Pair p = MakePair(static_cast<int>(state.range(0)));
   const MinWarpOptions o = Options(static_cast<int>(state.range(1)));
   const auto geometry = BuildMinWarpGeometry(360, o);
   ScalePlaneStack stack;
-  const SearchWindow win = MakeSearchWindow(o, HomingPrediction{2.8, 0.7});
+  const SearchWindow win = windowed ? MakeSearchWindow(o, HomingPrediction{2.8, 0.7}) : FullSearchWindow(o);
   for (auto _ : state) {
     BuildScalePlanesInto(p.snapshot, p.current, o, geometry, stack);
     MinWarpResult r = MinWarp(stack, o, win);
@@ -77,6 +77,10 @@ void BM_HomePairWindow(benchmark::State& state) {
   }
   state.SetLabel(kImpl[state.range(1)]);
 }
+
+// One whole pair as the particle filter pays it: table building plus search, memory reused.
+void BM_HomePairWindow(benchmark::State& state) { HomePair(state, true); }
+void BM_HomePairFull(benchmark::State& state) { HomePair(state, false); }
 
 void Args(benchmark::internal::Benchmark* b, bool with_reference) {
   for (int h : {30, 48, 60})
@@ -88,6 +92,7 @@ BENCHMARK(BM_BuildScalePlanes)->Apply([](auto* b) { Args(b, true); });
 BENCHMARK(BM_SearchWindow)->Apply([](auto* b) { Args(b, true); });
 BENCHMARK(BM_SearchFull)->Apply([](auto* b) { Args(b, false); })->Args({30, 0});
 BENCHMARK(BM_HomePairWindow)->Apply([](auto* b) { Args(b, false); });
+BENCHMARK(BM_HomePairFull)->Apply([](auto* b) { Args(b, false); });
 
 }  // namespace
 }  // namespace meander::homing

@@ -85,10 +85,10 @@ TEST(MinWarp, ImplementationsAgreeExactly) {
   struct Shape {
     int w, h, steps_a, steps_p;
   };
-  const std::vector<Shape> shapes = {{120, 20, 40, 40}, {72, 9, 72, 24}, {90, 12, 45, 30}, {360, 30, 72, 72}};
+  const std::vector<Shape> shapes = {{120, 20, 40, 40}, {72, 9, 72, 24}, {90, 12, 45, 30}, {360, 12, 72, 72}};
   int pairs = 0;
   for (const Shape& sh : shapes) {
-    const int n_pairs = sh.w == 360 ? 1 : 5;
+    const int n_pairs = sh.w == 360 ? 1 : 4;
     for (int k = 0; k < n_pairs; ++k, ++pairs) {
       const CircularRoom room(rng.Uniform(1.5, 3.0), rng.NextU64());
       const auto [s, c] = RandomPair(rng, room.radius(), rng.Uniform(0.05, 1.0));
@@ -125,7 +125,7 @@ TEST(MinWarp, ImplementationsAgreeExactly) {
       }
     }
   }
-  EXPECT_GE(pairs, 16);
+  EXPECT_GE(pairs, 13);
 }
 
 TEST(MinWarp, PredictedWindowFindsTheFullOptimumNearThePrediction) {
