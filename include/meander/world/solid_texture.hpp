@@ -71,26 +71,38 @@ class SolidTexture {
   // one voxel costs one lerp per layer. Gives exactly SampleLine's values in any order.
   class LineCursor {
    public:
-    LineCursor(const SolidTexture& texture, const VerticalLine& line) : tex_(texture), line_(line) {}
+    // Copies what it needs (no references back into the texture or the line), so that the
+    // compiler can keep it in registers while the caller stores samples.
+    LineCursor(const SolidTexture& texture, const VerticalLine& line) : uniform_(texture.uniform_), mask_(texture.n_ - 1) {
+      for (int k = 0; k < 2; ++k) {
+        layer_[k].scale = k == 0 ? texture.inv_voxel1_ : texture.inv_voxel2_;
+        layer_[k].offset = (k == 0 ? texture.off1_[2] : texture.off2_[2]) + kShift;
+        for (int c = 0; c < 4; ++c) {
+          layer_[k].column[c] = line.column[k][c];
+          layer_[k].weight[c] = line.weight[k][c];
+        }
+      }
+    }
     float At(double z) { return std::clamp(AtUnclamped(z), 0.0f, 255.0f); }
     // Without the clamp to [0, 255], for callers that average many samples and clamp once (the
     // clamp's compare-and-branch is a noticeable share of a panorama's cost).
     float AtUnclamped(double z) {
-      if (tex_.uniform_) return kUniformGrey;
-      return kMeanGrey + layer_[0].At(tex_, line_.column[0], line_.weight[0], z * tex_.inv_voxel1_ + tex_.off1_[2]) +
-             layer_[1].At(tex_, line_.column[1], line_.weight[1], z * tex_.inv_voxel2_ + tex_.off2_[2]);
+      if (uniform_) return kUniformGrey;
+      return kMeanGrey + layer_[0].At(z, mask_) + layer_[1].At(z, mask_);
     }
 
    private:
     struct Layer {
+      double scale = 1.0, offset = 0.0;
+      const float* column[4] = {};
+      float weight[4] = {};
       int64_t plane = std::numeric_limits<int64_t>::min();
       float below = 0.0f, above = 0.0f;
-      float At(const SolidTexture& t, const float* const column[4], const float weight[4], double gz) {
-        gz += kShift;
+      float At(double z, int mask) {
+        const double gz = z * scale + offset;
         const int64_t fz = static_cast<int64_t>(gz);
         if (fz != plane) {
-          const int m = t.n_ - 1;
-          const int iz = int(fz & m), jz = (iz + 1) & m;
+          const int iz = int(fz & mask), jz = (iz + 1) & mask;
           below = weight[0] * column[0][iz] + weight[1] * column[1][iz] + weight[2] * column[2][iz] + weight[3] * column[3][iz];
           above = weight[0] * column[0][jz] + weight[1] * column[1][jz] + weight[2] * column[2][jz] + weight[3] * column[3][jz];
           plane = fz;
@@ -98,8 +110,8 @@ class SolidTexture {
         return below + float(gz - double(fz)) * (above - below);
       }
     };
-    const SolidTexture& tex_;
-    const VerticalLine& line_;
+    bool uniform_;
+    int mask_;
     Layer layer_[2];
   };
 
