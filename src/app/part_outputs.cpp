@@ -133,7 +133,9 @@ std::string MeasuresCsv(const std::vector<eval::PartRunResult>& runs, const std:
 io::Canvas DrawPartRuns(const world::FloorPlan& plan, const std::vector<eval::PartRunResult>& runs,
                         const PartPictureOptions& options) {
   world::PlanDrawOptions draw;
-  draw.px_per_metre = 200.0;
+  // About 1400 px across, at most 200 px/m (the texture room: 200 px/m, 1 px = 5 mm).
+  const double extent = std::max(plan.grid.x_max() - plan.grid.origin_x, plan.grid.y_max() - plan.grid.origin_y);
+  draw.px_per_metre = std::min(200.0, 1400.0 / std::max(extent, 0.1));
   draw.legend = false;
   io::Canvas canvas = world::DrawFloorPlan(plan, draw);
   const io::Rgb palette[] = {{31, 119, 180}, {44, 160, 44}, {148, 103, 189}, {140, 86, 75}, {23, 190, 207},
