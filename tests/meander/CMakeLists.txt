@@ -1,0 +1,2 @@
+file(GLOB MEANDER_MEANDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+meander_add_test(meander_tests SOURCES ${MEANDER_MEANDER_TESTS} LIBS meander::meander)

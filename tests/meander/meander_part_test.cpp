@@ -1,0 +1,133 @@
+// MeanderPart against a test double of the robot (robot side only: no world, no simulator): a
+// perfect body in an axis-aligned rectangular room, exact range beams and exact homing.
+
+#include "meander/meander/meander_part.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace meander::meander {
+namespace {
+
+class FakeRobot : public control::RobotInterface, public homing::HomingMethod {
+ public:
+  FakeRobot(double width, double depth, const Pose2& start) : w_(width), d_(depth), pose_(start) {}
+
+  SimTime Now() const override { return now_; }
+  double CycleTime() const override { return 0.1; }
+  WheelOdometry Step(const control::WheelCommand& c) override {
+    const double dl = c.v_left * 0.1, dr = c.v_right * 0.1, ds = 0.5 * (dl + dr), dth = (dr - dl) / 0.309;
+    pose_ = {pose_.x + ds * std::cos(pose_.theta + dth / 2), pose_.y + ds * std::sin(pose_.theta + dth / 2),
+             WrapAngle(pose_.theta + dth)};
+    now_ += 0.1;
+    max_y_ = std::max(max_y_, pose_.y);
+    return {now_, dl, dr};
+  }
+  bool Bumped() const override { return false; }
+  RangeScan ReadRanges() override {
+    RangeScan s;
+    for (double deg : {0.0, 30.0, 60.0, 90.0, 180.0, -90.0, -60.0, -30.0}) {
+      const double a = pose_.theta + DegToRad(deg), c = std::cos(a), sn = std::sin(a);
+      double t = std::numeric_limits<double>::infinity();
+      if (c > 1e-9) t = std::min(t, (w_ - pose_.x) / c);
+      if (c < -1e-9) t = std::min(t, -pose_.x / c);
+      if (sn > 1e-9) t = std::min(t, (d_ - pose_.y) / sn);
+      if (sn < -1e-9) t = std::min(t, -pose_.y / sn);
+      s.readings.push_back({DegToRad(deg), t, t <= 1.0});
+    }
+    return s;
+  }
+  homing::View CaptureView() override {
+    homing::View v;
+    v.capture_id = static_cast<int64_t>(captures_.size());
+    captures_[v.capture_id] = pose_;
+    return v;
+  }
+  homing::HomingMeasurement Home(const homing::View& snap, const homing::View& cur,
+                                 const std::optional<homing::HomingPrediction>&) override {
+    const Pose2 s = captures_.at(snap.capture_id), c = captures_.at(cur.capture_id);
+    ++calls_;
+    return {true, WrapAngle(std::atan2(s.y - c.y, s.x - c.x) - c.theta), WrapAngle(s.theta - c.theta), 0.0};
+  }
+  bool NeedsImages() const override { return false; }
+
+  const Pose2& pose() const { return pose_; }
+  double max_y() const { return max_y_; }
+  int calls() const { return calls_; }
+
+ private:
+  double w_, d_;
+  Pose2 pose_;
+  SimTime now_ = 0.0;
+  double max_y_ = 0.0;
+  int calls_ = 0;
+  std::map<int64_t, Pose2> captures_;
+};
+
+struct Rig {
+  FakeRobot robot;
+  localization::ParticleFilter filter;
+  topomap::TopoMetricMap map;
+  topomap::LandmarkSelector landmarks;
+  Rig(double width, double depth, const Pose2& start)
+      : robot(width, depth, start), filter(localization::ParticleFilterOptions{}, RobotGeometry{}, start, Rng(1)) {}
+};
+
+TEST(MeanderPart, DrivesParallelReversedLanesAwayFromTheWall) {
+  Rig rig(3.0, 3.0, {0.5, 0.3, 0.0});  // wall 0.3 m to the right (y = 0)
+  MeanderPartOptions o;
+  o.max_lanes = 4;
+  PartSpec spec;
+  MeanderPart part(o, {}, RobotGeometry{}, spec, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot);
+  int steps = 0;
+  while (part.Step()) ++steps;
+  EXPECT_EQ(part.end_reason(), PartEnd::kMaxLanes);
+  EXPECT_EQ(steps + 1, part.progress().cycles);
+  ASSERT_EQ(part.lanes().size(), 4u);
+  for (size_t k = 0; k < 4; ++k) {
+    const DrivenLane& lane = part.lanes()[k];
+    // Lanes stack up to the left (away from the wall), alternate in direction, 0.3 m apart.
+    EXPECT_NEAR(std::abs(AngleDiff(lane.line.angle, k % 2 == 0 ? 0.0 : kPi)), 0.0, 1e-9) << k;
+    EXPECT_NEAR(lane.line.start.y(), 0.3 + 0.3 * static_cast<double>(k), 0.03) << k;
+    EXPECT_GE(lane.node_ids.size(), 10u) << k;
+    EXPECT_LE(lane.node_ids.size(), 20u) << k;
+    for (int id : lane.node_ids) EXPECT_EQ(rig.map.node(id).lane_id, static_cast<int>(k));
+  }
+  EXPECT_GT(rig.robot.calls(), 0);  // homing on lanes 1..3 and in the turns
+  EXPECT_EQ(part.progress().nodes, rig.map.size());
+}
+
+TEST(MeanderPart, NoLaneRunsBeyondThePreviousLane) {
+  Rig rig(4.0, 3.0, {0.5, 0.3, 0.0});
+  MeanderPartOptions o;
+  o.max_lanes = 3;
+  PartSpec spec;
+  spec.max_lane_length = 1.0;  // lane 0 stops after 1 m; the others must stay within its extent
+  MeanderPart part(o, {}, RobotGeometry{}, spec, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot);
+  part.Run();
+  ASSERT_EQ(part.lanes().size(), 3u);
+  for (const DrivenLane& lane : part.lanes())
+    for (int id : lane.node_ids) {
+      EXPECT_GT(rig.map.node(id).estimate.x, 0.5 - 0.06);
+      EXPECT_LT(rig.map.node(id).estimate.x, 1.5 + 0.06);
+    }
+}
+
+TEST(MeanderPart, EndsWhenNoFurtherLaneFits) {
+  // 1.2 m deep: from y = 0.3, lanes at 0.3, 0.6, 0.9 leave no room for a fourth at 1.2.
+  Rig rig(3.0, 1.2, {0.5, 0.3, 0.0});
+  MeanderPartOptions o;
+  PartSpec spec;
+  MeanderPart part(o, {}, RobotGeometry{}, spec, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot);
+  part.Run();
+  EXPECT_EQ(part.end_reason(), PartEnd::kNoSpace);
+  EXPECT_LE(part.lanes().size(), 3u);
+  EXPECT_GE(part.lanes().size(), 2u);
+  EXPECT_LT(rig.robot.max_y() + 0.165, 1.2);  // the body never reached the far wall
+}
+
+}  // namespace
+}  // namespace meander::meander
