@@ -119,12 +119,17 @@ void AddTable(FloorPlan& plan, const std::string& name, const Eigen::Vector2d& l
 void RebuildSpans(FloorPlan& plan) {
   const GridGeometry& g = plan.grid;
   const size_t n = g.size();
-  std::vector<std::vector<Span>> extra(n);
+  // (cell, span) pairs of all furniture, sorted by cell: one allocation instead of one per cell.
+  struct CellSpan {
+    uint32_t cell;
+    Span span;
+  };
+  std::vector<CellSpan> extra;
   for (const FurniturePiece& piece : plan.furniture) {
     const Span span{static_cast<float>(piece.z_min), static_cast<float>(piece.z_max)};
     bool any = false;
     ForEachCellInPolygon(g, piece.polygon, [&](int col, int row) {
-      extra[g.Index(col, row)].push_back(span);
+      extra.push_back({static_cast<uint32_t>(g.Index(col, row)), span});
       any = true;
     });
     if (!any && !piece.polygon.empty()) {
@@ -133,24 +138,27 @@ void RebuildSpans(FloorPlan& plan) {
       for (const auto& p : piece.polygon) c += p;
       c /= static_cast<double>(piece.polygon.size());
       int col = 0, row = 0;
-      if (g.CellOf(c.x(), c.y(), &col, &row)) extra[g.Index(col, row)].push_back(span);
+      if (g.CellOf(c.x(), c.y(), &col, &row)) extra.push_back({static_cast<uint32_t>(g.Index(col, row)), span});
     }
   }
+  std::sort(extra.begin(), extra.end(), [](const CellSpan& a, const CellSpan& b) {
+    if (a.cell != b.cell) return a.cell < b.cell;
+    if (a.span.z_min != b.span.z_min) return a.span.z_min < b.span.z_min;
+    return a.span.z_max < b.span.z_max;
+  });
   plan.span_begin.assign(n + 1, 0);
   plan.span_data.clear();
+  plan.span_data.reserve(extra.size());
   const Span wall{0.0f, static_cast<float>(plan.wall_height)};
+  size_t k = 0;
   for (size_t i = 0; i < n; ++i) {
     plan.span_begin[i] = static_cast<uint32_t>(plan.span_data.size());
-    if (plan.cells[i] != CellClass::kFree) {
-      plan.span_data.push_back(wall);
-      continue;
-    }
-    std::vector<Span>& s = extra[i];
-    std::sort(s.begin(), s.end(), [](const Span& a, const Span& b) {
-      return a.z_min < b.z_min || (a.z_min == b.z_min && a.z_max < b.z_max);
-    });
+    const bool solid = plan.cells[i] != CellClass::kFree;
+    if (solid) plan.span_data.push_back(wall);
     const size_t first = plan.span_data.size();
-    for (const Span& sp : s) {
+    for (; k < extra.size() && extra[k].cell == i; ++k) {
+      if (solid) continue;  // a wall already fills the cell from the floor up
+      const Span& sp = extra[k].span;
       if (plan.span_data.size() > first && sp.z_min <= plan.span_data.back().z_max)
         plan.span_data.back().z_max = std::max(plan.span_data.back().z_max, sp.z_max);
       else

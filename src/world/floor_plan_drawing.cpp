@@ -43,7 +43,10 @@ io::Rgb CellColour(const FloorPlan& plan, size_t cell, double robot_height) {
 
 double PlanPixelsPerMetre(const FloorPlan& plan, const PlanDrawOptions& o) {
   if (o.px_per_metre > 0.0) return o.px_per_metre;
-  return std::clamp(1.0 / plan.grid.resolution, 20.0, 100.0);
+  const double ppm = std::clamp(1.0 / plan.grid.resolution, 20.0, 100.0);
+  // Small maps are enlarged to about 400 px across, so that a one-room map is still legible.
+  const double side = std::max(plan.grid.width, plan.grid.height) * plan.grid.resolution;
+  return side * ppm < 400.0 ? std::min(200.0, 400.0 / side) : ppm;
 }
 
 io::Canvas DrawFloorPlan(const FloorPlan& plan, const PlanDrawOptions& o) {

@@ -68,17 +68,18 @@ TEST(PublicData, IpaImagesImportWithResolutionAndFreeAbove) {
   PlanImportOptions o;
   o.resolution = 0.05;
   o.free_above = 250;
+  size_t lab_free = 0, lab_furnished_free = 0;
   for (const char* f : {"lab_ipa.png", "lab_ipa_furnitures.png", "office_b.png", "office_b_furnitures.png"}) {
     SCOPED_TRACE(f);
     const FloorPlan p = LoadFloorPlan(kData + "/ipa/" + f, o);
     EXPECT_GT(CountFreeCells(p), 1000u);
     EXPECT_GT(Count(p, CellClass::kOccupied), 1000u);
     EXPECT_EQ(Count(p, CellClass::kUnknown), 0u);
+    if (std::string(f) == "lab_ipa.png") lab_free = CountFreeCells(p);
+    if (std::string(f) == "lab_ipa_furnitures.png") lab_furnished_free = CountFreeCells(p);
   }
   // The furnished variant has less floor than the empty one.
-  const FloorPlan empty = LoadFloorPlan(kData + "/ipa/lab_ipa.png", o);
-  const FloorPlan furnished = LoadFloorPlan(kData + "/ipa/lab_ipa_furnitures.png", o);
-  EXPECT_LT(CountFreeCells(furnished), CountFreeCells(empty));
+  EXPECT_LT(lab_furnished_free, lab_free);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 namespace meander::world {
 
 struct PlanDrawOptions {
-  double px_per_metre = 0.0;   // 0 = one pixel per cell, clamped to [20, 100] px/m
+  double px_per_metre = 0.0;   // 0 = one pixel per cell, clamped to [20, 100] px/m (small maps: ~400 px across)
   double margin = 0.3;         // [m] around the grid
   double robot_radius = 0.165; // [m] dock outline (paper §5.1)
   double robot_height = 0.10;  // [m] furniture reaching below this blocks the robot (§5.1)
