@@ -118,6 +118,40 @@ TEST(SolidTexture, WallsHaveAOneOverFAmplitudeSpectrum) {
   EXPECT_NEAR(slope_sum / 3, -1.0, 0.25);
 }
 
+// A straight line along a wall (what one image row sees): by the same slice argument its 1-D
+// amplitude spectrum falls as f^(-1/2) — where the grids' finite bandwidth does not matter yet: a
+// line integrates over both transverse frequencies, which the grids cut at their Nyquist
+// frequencies (16 and 26 cycles/m), so above ~5 cycles/m it falls faster. Welch average over 16
+// Hann-windowed segments of 256 cm, fitted over 1 .. 5 cycles/m.
+TEST(SolidTexture, LinesAlongAWallFallAsTheSquareRootOfF) {
+  const int n = 256, segments = 16;
+  double slope_sum = 0.0;
+  for (uint64_t seed : {4, 5}) {
+    const SolidTexture tex(Pink(seed));
+    std::vector<double> amp(n / 2, 0.0);
+    for (int seg = 0; seg < segments; ++seg) {
+      std::vector<std::complex<double>> a(n);
+      double mean = 0.0;
+      for (int i = 0; i < n; ++i) mean += (a[i] = tex.Sample(0.01 * (i + seg * n), 0.83, 0.3 + 0.11 * seg)).real();
+      mean /= n;
+      for (int i = 0; i < n; ++i) a[i] = (a[i] - mean) * (0.5 - 0.5 * std::cos(2 * std::numbers::pi * i / n));
+      Dft(a, 1, n, true);
+      for (int k = 1; k < n / 2; ++k) amp[k] += std::abs(a[k]);
+    }
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, m = 0;
+    for (int k = 1; k < n / 2; ++k) {
+      const double f = k / (n * 0.01);  // cycles per metre
+      if (f < 1.0 || f > 5.0) continue;
+      const double x = std::log(f), y = std::log(amp[k]);
+      sx += x, sy += y, sxx += x * x, sxy += x * y, m += 1;
+    }
+    const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+    EXPECT_NEAR(slope, -0.5, 0.25) << "seed " << seed;
+    slope_sum += slope;
+  }
+  EXPECT_NEAR(slope_sum / 2, -0.5, 0.2);
+}
+
 TEST(SolidTexture, UniformKindIsFlatAndBadSpecsAreInputErrors) {
   TextureSpec u;
   u.kind = "uniform";
