@@ -13,7 +13,7 @@ void AddPlanArgument(CLI::App* cmd, PlanArgument& plan) {
                   "Plain image plans only: a pixel is free when its grey value is above this, [0, 255)")
       ->capture_default_str();
   cmd->add_option("--wall-height", plan.import.wall_height,
-                  "Wall height [m] of imports that carry none (HouseExpo, plain images), [0.2, 50]")
+                  "Wall height [m] of plans that set none (ROS maps without wall_height, HouseExpo, images), [0.2, 50]")
       ->capture_default_str()
       ->check(CLI::Range(0.2, 50.0));
 }

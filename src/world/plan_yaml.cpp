@@ -198,8 +198,9 @@ FurnitureItem ReadFurnitureItem(const YAML::Node& n, const std::string& file, co
 
 }  // namespace
 
-PlanExtensions ReadExtensions(StrictMap& map) {
+PlanExtensions ReadExtensions(StrictMap& map, double default_wall_height) {
   PlanExtensions ext;
+  ext.wall_height = default_wall_height;
   const std::string& file = map.file();
   ext.name = map.OptString("name");
   ext.wall_height = map.OptDouble("wall_height", 0.2, 50.0).value_or(ext.wall_height);

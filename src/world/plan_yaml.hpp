@@ -68,7 +68,8 @@ struct PlanExtensions {
 };
 // The keys PlanExtensions reads (for the allowed-keys list of each format).
 const std::vector<std::string>& ExtensionKeys();
-PlanExtensions ReadExtensions(StrictMap& map);
+// default_wall_height applies when the file has no wall_height key.
+PlanExtensions ReadExtensions(StrictMap& map, double default_wall_height);
 
 // Applies extensions to a plan whose cells are set: wall height, texture, furniture rasterised into
 // spans (each piece must lie inside the grid), dock checked (inside the map, free of obstacles below

@@ -65,7 +65,7 @@ FloorPlan LoadRosMapYaml(const std::string& path, const PlanImportOptions& optio
     else if (*s == "raw") mode = MapMode::kRaw;
     else throw InputError(path, "mode", "'" + *s + "' is not a map mode; allowed: trinary, scale, raw");
   }
-  internal::PlanExtensions ext = internal::ReadExtensions(m);
+  internal::PlanExtensions ext = internal::ReadExtensions(m, options.wall_height);
   m.RejectUnknownKeys();
 
   std::filesystem::path image_path(image);

@@ -96,7 +96,7 @@ FloorPlan LoadVectorPlan(const std::string& path, const PlanImportOptions& optio
       walls.push_back({{a[0], a[1]}, {b[0], b[1]}, t});
     }
   }
-  internal::PlanExtensions ext = internal::ReadExtensions(m);
+  internal::PlanExtensions ext = internal::ReadExtensions(m, options.wall_height);
   m.RejectUnknownKeys();
 
   // Grid: the rooms' and doors' bounding box, plus the wall band and two cells, snapped to the cell size.

@@ -181,6 +181,18 @@ TEST(RosMapNav2, ExtensionKeysApply) {
   EXPECT_FLOAT_EQ(p.Spans(p.grid.Index(0, 0))[0].z_max, 3.0f);
 }
 
+TEST(RosMapNav2, PlainMapsTakeTheImportWallHeight) {
+  const auto dir = ScratchDir();
+  WriteText(dir / "m.pgm", Pgm5(2, 1, {0, 254}));
+  PlanImportOptions o;
+  o.wall_height = 3.3;
+  const FloorPlan p = LoadFloorPlan(WriteText(dir / "m.yaml", RosYaml("m.pgm")), o);
+  EXPECT_FLOAT_EQ(p.Spans(p.grid.Index(0, 0))[0].z_max, 3.3f);
+  // A wall_height key in the file wins.
+  const FloorPlan q = LoadFloorPlan(WriteText(dir / "k.yaml", RosYaml("m.pgm", "wall_height: 2.0\n")), o);
+  EXPECT_FLOAT_EQ(q.Spans(q.grid.Index(0, 0))[0].z_max, 2.0f);
+}
+
 TEST(RosMapNav2, ClassifierMatchesNav2OnTheBoundaries) {
   // occ exactly at a threshold is neither occupied (needs >) nor free (needs <).
   EXPECT_EQ(ClassifyNav2Pixel(MapMode::kTrinary, false, 0.65, 0.25, 0.35, 0.35, 1.0), U);

@@ -22,7 +22,7 @@ struct PlanImportOptions {
   double free_above = 250.0;
   // Cell size for vector plans (ours, HouseExpo): fine enough for centimetre range sensing (issue 2: ≤ 0.02 m).
   double vector_resolution = 0.02;
-  // Wall height of imports that carry none (HouseExpo, plain images) [m] (DESIGN.md §4: 2.5).
+  // Wall height of plans that set none (no wall_height key, HouseExpo, plain images) [m] (DESIGN.md §4: 2.5).
   double wall_height = 2.5;
   // HouseExpo: thickness of the wall band drawn around the free-space polygon [m].
   double houseexpo_wall_thickness = 0.1;
@@ -35,7 +35,7 @@ struct PlanImportOptions {
     v("resolution", resolution, 0.0, 10.0, "plain image plans: metres per pixel (0 = not given)");
     v("free_above", free_above, 0.0, 254.0, "plain image plans: free where grey value > this (ipa maps: 250)");
     v("vector_resolution", vector_resolution, 0.002, 0.02, "raster cell of vector plans [m] (issue 2: <= 0.02)");
-    v("wall_height", wall_height, 0.2, 50.0, "wall height of imports without one [m] (DESIGN.md §4: 2.5)");
+    v("wall_height", wall_height, 0.2, 50.0, "wall height of plans without one [m] (DESIGN.md §4: 2.5)");
     v("houseexpo_wall_thickness", houseexpo_wall_thickness, 0.02, 1.0, "HouseExpo outer wall band [m]");
     v("dock_clearance", dock_clearance, 0.0, 1.0, "dock must be this far from obstacles [m] (§5.1: radius 0.165)");
     v("robot_height", robot_height, 0.01, 1.0, "obstacles below this block the dock [m] (§5.1: 0.1)");
