@@ -4,6 +4,7 @@
 // without depending on the code under test.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdint>
@@ -16,11 +17,24 @@
 
 namespace meander::world::testing {
 
-// A fresh, empty folder under the system temp dir, named after the running test.
+inline std::filesystem::path ScratchRoot() {
+  return std::filesystem::temp_directory_path() / ("meander_plan_tests_" + std::to_string(::getpid()));
+}
+
+// Removes this process's scratch folders when the test program ends.
+struct ScratchRootCleaner {
+  ~ScratchRootCleaner() {
+    std::error_code ec;
+    std::filesystem::remove_all(ScratchRoot(), ec);
+  }
+};
+inline ScratchRootCleaner scratch_root_cleaner;
+
+// A fresh, empty folder under the system temp dir, named after the running test and the process
+// (two builds may run the same test at once).
 inline std::filesystem::path ScratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path p = std::filesystem::temp_directory_path() / "meander_plan_tests" /
-                            (std::string(info->test_suite_name()) + "." + info->name());
+  std::filesystem::path p = ScratchRoot() / (std::string(info->test_suite_name()) + "." + info->name());
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;
