@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <deque>
 #include <filesystem>
 
@@ -52,6 +53,81 @@ double ReachableShare(const FloorPlan& p) {
     }
   }
   return double(reached) / double(open);
+}
+
+// Cells where the robot's centre can be (no blocking cell within its radius, paper §5.1: 0.165 m),
+// and the share of them reachable from the dock by moving between neighbouring such cells: the
+// robot's configuration space. Doors must be wide enough and not blocked by furniture.
+double RobotReachableShare(const FloorPlan& p, double radius, size_t* largest_pocket) {
+  const GridGeometry& g = p.grid;
+  std::vector<uint8_t> placeable(g.size(), 1);
+  const int k = static_cast<int>(std::ceil(radius / g.resolution));
+  std::vector<std::pair<int, int>> disk;
+  for (int dr = -k; dr <= k; ++dr)
+    for (int dc = -k; dc <= k; ++dc)
+      if (std::hypot(dc, dr) * g.resolution < radius + 0.5 * g.resolution) disk.emplace_back(dc, dr);
+  for (int r = 0; r < g.height; ++r) {
+    for (int c = 0; c < g.width; ++c) {
+      if (!p.BlocksBelow(g.Index(c, r), 0.1)) continue;
+      bool border = false;  // only obstacle cells next to open floor matter
+      for (int d = 0; d < 4 && !border; ++d) {
+        const int nc = c + (d == 0) - (d == 1), nr = r + (d == 2) - (d == 3);
+        border = g.Contains(nc, nr) && !p.BlocksBelow(g.Index(nc, nr), 0.1);
+      }
+      if (!border) {
+        placeable[g.Index(c, r)] = 0;
+        continue;
+      }
+      for (auto [dc, dr] : disk)
+        if (g.Contains(c + dc, r + dr)) placeable[g.Index(c + dc, r + dr)] = 0;
+    }
+  }
+  std::vector<int> label(g.size(), -1);
+  std::vector<size_t> sizes;
+  for (size_t start = 0; start < g.size(); ++start) {
+    if (!placeable[start] || label[start] >= 0) continue;
+    const int id = static_cast<int>(sizes.size());
+    sizes.push_back(0);
+    std::deque<size_t> q{start};
+    label[start] = id;
+    while (!q.empty()) {
+      const size_t i = q.front();
+      q.pop_front();
+      ++sizes[id];
+      const int c = static_cast<int>(i % g.width), r = static_cast<int>(i / g.width);
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          if (!g.Contains(c + dc, r + dr)) continue;
+          const size_t j = g.Index(c + dc, r + dr);
+          if (placeable[j] && label[j] < 0) {
+            label[j] = id;
+            q.push_back(j);
+          }
+        }
+    }
+  }
+  int col = 0, row = 0;
+  if (!p.dock || !g.CellOf(p.dock->x, p.dock->y, &col, &row) || label[g.Index(col, row)] < 0) return 0.0;
+  const int dock_id = label[g.Index(col, row)];
+  size_t total = 0;
+  *largest_pocket = 0;
+  for (size_t id = 0; id < sizes.size(); ++id) {
+    total += sizes[id];
+    if (int(id) != dock_id) *largest_pocket = std::max(*largest_pocket, sizes[id]);
+  }
+  return double(sizes[dock_id]) / double(total);
+}
+
+TEST(ShippedPlans, TheRobotCanDriveFromTheDockIntoEveryRoom) {
+  for (const std::string& path : YamlFilesIn("floorplans")) {
+    SCOPED_TRACE(path);
+    const FloorPlan p = LoadFloorPlan(path);
+    size_t pocket = 0;
+    const double share = RobotReachableShare(p, 0.165, &pocket);
+    // Only small pockets (under a table ringed by chairs) may be cut off: no room is.
+    EXPECT_GT(share, 0.99);
+    EXPECT_LT(double(pocket) * p.grid.resolution * p.grid.resolution, 0.1) << "m² cut off from the dock";
+  }
 }
 
 TEST(ShippedPlans, EveryFloorPlanAndMapLoads) {
