@@ -8,6 +8,7 @@
 // This is sensor data: the robot side (homing) reads it, the world side (renderer) writes it.
 
 #include <cassert>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
