@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include "meander/core/error.hpp"
 #include "meander/homing/min_warp_homing.hpp"
@@ -14,6 +15,10 @@ namespace meander::app {
 
 eval::PartExperimentConfig MakePartExperimentConfig(const AppConfig& config, const world::FloorPlan& plan,
                                                     const std::optional<Pose2>& start) {
+  if (config.filter.delay_steps >= config.filter.history_steps)
+    throw InputError("configuration", "filter.delay_steps",
+                     "must be below filter.history_steps (" + std::to_string(config.filter.history_steps) +
+                         "): a delayed correction refers to a step still in the history (§3.6)");
   eval::PartExperimentConfig c;
   c.robot = config.robot;
   c.sim = config.sim;
