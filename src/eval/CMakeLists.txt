@@ -4,4 +4,5 @@ file(GLOB MEANDER_EVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 meander_add_module(eval
   SOURCES ${MEANDER_EVAL_SOURCES}
   PUBLIC_DEPS meander::core meander::world meander::sim meander::meander meander::localization
-              meander::topomap meander::control meander::occupancy meander::io Threads::Threads)
+              meander::topomap meander::control meander::occupancy meander::planner meander::io
+              nlohmann_json::nlohmann_json Threads::Threads)

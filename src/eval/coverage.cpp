@@ -1,7 +1,10 @@
 #include "meander/eval/coverage.hpp"
 
 #include <cassert>
+#include <algorithm>
 #include <cmath>
+
+#include "meander/core/angles.hpp"
 #include <vector>
 
 #include "meander/occupancy/distance_transform.hpp"
@@ -104,6 +107,82 @@ CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::Po
   rep.coverage = floor.cleanable_cells ? double(in) / double(floor.cleanable_cells) : 0.0;
   rep.repeated = in ? double(repeated) / double(in) : 0.0;
   return rep;
+}
+
+std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOptions& o, double wall_gap) {
+  const occupancy::GridGeometry g = ToOccupancyGeometry(plan.grid);
+  std::vector<uint8_t> blocked(g.size());
+  for (size_t i = 0; i < blocked.size(); ++i) blocked[i] = plan.BlocksBelow(i, o.robot_height);
+  const std::vector<float> dist = occupancy::DistanceToMask(g, blocked);
+  auto clearance = [&](int c, int r) {
+    const double to_edge = g.resolution * std::min({c, r, g.width - 1 - c, g.height - 1 - r});
+    return std::min(double(dist[g.Index(c, r)]) - 0.5 * g.resolution, to_edge);
+  };
+  // Positions with room for the body and a little more (a dock must not touch a wall).
+  const double need = o.robot_radius + 0.5 * wall_gap;
+  std::vector<int> label(g.size(), -1);
+  std::vector<size_t> sizes;
+  for (size_t s0 = 0; s0 < g.size(); ++s0) {
+    const int c0 = int(s0 % size_t(g.width)), r0 = int(s0 / size_t(g.width));
+    if (label[s0] >= 0 || blocked[s0] || clearance(c0, r0) < need) continue;
+    const int id = int(sizes.size());
+    sizes.push_back(0);
+    std::vector<size_t> stack = {s0};
+    label[s0] = id;
+    while (!stack.empty()) {
+      const size_t i = stack.back();
+      stack.pop_back();
+      ++sizes[id];
+      const int c = int(i % size_t(g.width)), r = int(i / size_t(g.width));
+      const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& d : nb) {
+        const int nc = c + d[0], nr = r + d[1];
+        if (!g.Contains(nc, nr)) continue;
+        const size_t j = g.Index(nc, nr);
+        if (label[j] < 0 && !blocked[j] && clearance(nc, nr) >= need) {
+          label[j] = id;
+          stack.push_back(j);
+        }
+      }
+    }
+  }
+  if (sizes.empty()) return std::nullopt;
+  const int best = int(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < g.size(); ++i)
+    if (label[i] == best) centroid += g.CellCenter(i);
+  centroid /= double(sizes[best]);
+  // Beside a wall: clearance within a cell of the body plus the gap.
+  const double target = o.robot_radius + wall_gap;
+  size_t pick = g.size();
+  double pick_d = 1e300;
+  for (size_t i = 0; i < g.size(); ++i) {
+    if (label[i] != best) continue;
+    const int c = int(i % size_t(g.width)), r = int(i / size_t(g.width));
+    const double cl = clearance(c, r);
+    if (cl < target || cl > target + g.resolution) continue;
+    const double d = (g.CellCenter(i) - centroid).norm();
+    if (d < pick_d) {
+      pick_d = d;
+      pick = i;
+    }
+  }
+  if (pick == g.size()) {  // no wall near enough anywhere: the centroid-nearest cell of the region
+    for (size_t i = 0; i < g.size(); ++i)
+      if (label[i] == best && (g.CellCenter(i) - centroid).norm() < pick_d) {
+        pick_d = (g.CellCenter(i) - centroid).norm();
+        pick = i;
+      }
+  }
+  const int c = int(pick % size_t(g.width)), r = int(pick / size_t(g.width));
+  // The wall's normal from the clearance gradient; the dock faces along the wall (wall on the left).
+  auto cl_at = [&](int cc, int rr) { return g.Contains(cc, rr) ? clearance(cc, rr) : 0.0; };
+  Eigen::Vector2d grad(cl_at(c + 1, r) - cl_at(c - 1, r), cl_at(c, r + 1) - cl_at(c, r - 1));
+  if (grad.norm() < 1e-9) grad = Eigen::Vector2d(1.0, 0.0);
+  grad.normalize();  // points away from the wall
+  const double heading = std::atan2(grad.x(), -grad.y());  // grad rotated by +90 degrees
+  const Eigen::Vector2d p = g.CellCenter(c, r);
+  return Pose2(p.x(), p.y(), WrapAngle(heading));
 }
 
 }  // namespace meander::eval

@@ -68,6 +68,48 @@ io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floo
   return canvas;
 }
 
+io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGrid2D& belief,
+                      const std::vector<Pose2>& estimated_path, const std::vector<PathStretch>& true_path,
+                      const CoverageDrawOptions& o) {
+  world::PlanDrawOptions po;
+  po.px_per_metre = o.px_per_metre;
+  po.robot_radius = o.robot_radius;
+  po.robot_height = o.robot_height;
+  io::Canvas canvas = world::DrawFloorPlan(plan, po);
+  const double ppm = world::PlanPixelsPerMetre(plan, po);
+  const auto& g = belief.geometry;
+  const Eigen::Vector2d p0 = canvas.ToPixel({g.origin_x, g.y_max()});
+  const Eigen::Vector2d p1 = canvas.ToPixel({g.x_max(), g.origin_y});
+  const int c0 = std::max(0, int(std::floor(p0.x()))), c1 = std::min(canvas.width(), int(std::ceil(p1.x())));
+  const int r0 = std::max(0, int(std::floor(p0.y()))), r1 = std::min(canvas.height(), int(std::ceil(p1.y())));
+  auto blend = [](io::Rgb a, io::Rgb b, double t) {
+    auto m = [t](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
+    return io::Rgb{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
+  };
+  for (int r = r0; r < r1; ++r) {
+    for (int c = c0; c < c1; ++c) {
+      const double x = g.origin_x + (c + 0.5 - p0.x()) / ppm;
+      const double y = g.y_max() - (r + 0.5 - p0.y()) / ppm;
+      const occupancy::CellState st = belief.AtPoint({x, y});
+      if (st == occupancy::CellState::kFree) {
+        canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {120, 170, 255}, 0.45));
+      } else if (st == occupancy::CellState::kOccupied) {
+        canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {150, 0, 0}, 0.8));
+      }
+    }
+  }
+  for (const PathStretch& s : true_path) {
+    std::vector<Eigen::Vector2d> pts;
+    for (const Pose2& p : s.poses) pts.push_back(p.position());
+    if (pts.size() >= 2) canvas.Polyline(pts, {150, 150, 150}, 1);
+  }
+  std::vector<Eigen::Vector2d> est;
+  for (const Pose2& p : estimated_path) est.push_back(p.position());
+  if (est.size() >= 2) canvas.Polyline(est, {20, 60, 200}, 1);
+  if (!o.title.empty()) canvas.TextPx(8, 18, o.title, {20, 20, 20}, 0.5, 1);
+  return canvas;
+}
+
 void WriteCoverageCountMap(const occupancy::PortCoverage& cleaned, const std::string& yaml_path) {
   std::vector<uint8_t> v(cleaned.passes().size());
   for (size_t i = 0; i < v.size(); ++i) v[i] = uint8_t(std::min<int>(cleaned.passes()[i], 255));

@@ -43,7 +43,11 @@ PortCoverage::PortCoverage(const GridGeometry& geometry, double port_width)
 void PortCoverage::Touch(size_t cell) {
   int64_t& last = last_step_[cell];
   if (last == step_) return;
-  if (last != step_ - 1 && passes_[cell] < 65535) ++passes_[cell];
+  if (last != step_ - 1 && passes_[cell] < 65535) {
+    ++passes_[cell];
+    cleaned_cells_ += passes_[cell] == 1;
+    repeated_cells_ += passes_[cell] == 2;
+  }
   last = step_;
 }
 
@@ -102,12 +106,6 @@ uint16_t PortCoverage::PassesAt(const Eigen::Vector2d& p) const {
   return geometry_.Contains(c, r) ? passes_[geometry_.Index(c, r)] : 0;
 }
 
-size_t PortCoverage::CleanedCells() const {
-  return size_t(std::count_if(passes_.begin(), passes_.end(), [](uint16_t v) { return v >= 1; }));
-}
-size_t PortCoverage::RepeatedCells() const {
-  return size_t(std::count_if(passes_.begin(), passes_.end(), [](uint16_t v) { return v >= 2; }));
-}
 double PortCoverage::RepeatedShare() const {
   const size_t c = CleanedCells();
   return c == 0 ? 0.0 : double(RepeatedCells()) / double(c);

@@ -3,5 +3,6 @@
 file(GLOB MEANDER_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 meander_add_module(planner
   SOURCES ${MEANDER_PLANNER_SOURCES}
-  PUBLIC_DEPS meander::core meander::occupancy meander::control
+  PUBLIC_DEPS meander::core meander::occupancy meander::control meander::meander meander::localization
+              meander::topomap meander::homing
   PRIVATE_DEPS meander::ompl)

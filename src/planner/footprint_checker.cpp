@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "meander/occupancy/distance_transform.hpp"
 
@@ -32,10 +33,44 @@ double FootprintChecker::Clearance(const Eigen::Vector2d& p) const {
 }
 
 bool FootprintChecker::IsSegmentValid(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double margin) const {
-  const double len = (b - a).norm();
-  const int n = std::max(1, int(std::ceil(len / (0.25 * geometry_.resolution))));
-  for (int i = 0; i <= n; ++i)
-    if (!IsValid(a + (b - a) * (double(i) / n), margin)) return false;
+  // Validity is a property of cells, so the segment is checked on every cell it passes through
+  // (Amanatides & Woo traversal). Unlike point samples this is consistent under subdivision: a
+  // piece of a valid segment is valid, which OMPL's path simplifier relies on.
+  const auto& g = geometry_;
+  const float need = float(radius_ + margin);
+  auto ok = [&](int c, int r) { return g.Contains(c, r) && clearance_[g.Index(c, r)] >= need; };
+  int c = 0, r = 0, cb = 0, rb = 0;
+  g.CellOf(a.x(), a.y(), &c, &r);
+  g.CellOf(b.x(), b.y(), &cb, &rb);
+  if (!ok(c, r) || !ok(cb, rb)) return false;
+  const double dx = b.x() - a.x(), dy = b.y() - a.y();
+  const int sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0), sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  auto first_t = [&](double p0, double d, int cell, int step, double origin) {
+    if (step == 0) return inf;
+    const double boundary = origin + (cell + (step > 0 ? 1 : 0)) * g.resolution;
+    return (boundary - p0) / d;
+  };
+  double tx = first_t(a.x(), dx, c, sx, g.origin_x), ty = first_t(a.y(), dy, r, sy, g.origin_y);
+  const double ddx = sx ? g.resolution / std::abs(dx) : inf, ddy = sy ? g.resolution / std::abs(dy) : inf;
+  const int max_steps = std::abs(cb - c) + std::abs(rb - r) + 2;
+  for (int i = 0; i < max_steps && (c != cb || r != rb); ++i) {
+    if (std::abs(tx - ty) < 1e-12) {
+      // Through a corner: both side cells touch the line's neighbourhood; require them too.
+      if (!ok(c + sx, r) || !ok(c, r + sy)) return false;
+      c += sx;
+      r += sy;
+      tx += ddx;
+      ty += ddy;
+    } else if (tx < ty) {
+      c += sx;
+      tx += ddx;
+    } else {
+      r += sy;
+      ty += ddy;
+    }
+    if (!ok(c, r)) return false;
+  }
   return true;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <tuple>
 #include <limits>
 
 #include "meander/occupancy/distance_transform.hpp"
@@ -46,6 +47,11 @@ struct BorderGroup {
   Eigen::Vector2d outward;
   std::vector<PlannerNode> nodes;
   std::optional<int> lane_id;
+  int part_id = 0;
+  // Frontier groups: the line is given (offset along outward, stretch limits along it) and every
+  // point of it must stay near some node.
+  bool frontier = false;
+  double offset = 0.0, t_lo = 0.0, t_hi = 0.0;
 };
 
 }  // namespace
@@ -56,6 +62,7 @@ const char* ToString(BorderKind k) {
     case BorderKind::kBeforeFirstLane: return "before_first_lane";
     case BorderKind::kLaneStarts: return "lane_starts";
     case BorderKind::kLaneEnds: return "lane_ends";
+    case BorderKind::kNodeFrontier: return "node_frontier";
   }
   return "?";
 }
@@ -74,6 +81,9 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
   const double step = 0.5 * g.resolution;
 
   std::vector<PartCandidate> out;
+  std::vector<BorderGroup> groups;
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> part_axes;  // (u, m) per part, for frontiers
+  std::vector<const PlannerPart*> axis_parts;
   for (const PlannerPart& part : view.parts) {
     // The part's lane axis from the first lane with two nodes; the side its lanes step toward.
     const PlannerLane* axis_lane = nullptr;
@@ -95,14 +105,15 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
       if (!l.nodes.empty()) lanes.push_back(&l);
     if (lanes.size() >= 2 && (centroid(*lanes[1]) - centroid(*lanes[0])).dot(m) < 0) m = -m;
 
-    std::vector<BorderGroup> groups;
-    groups.push_back({BorderKind::kBeyondLastLane, m, lanes.back()->nodes, lanes.back()->lane_id});
-    groups.push_back({BorderKind::kBeforeFirstLane, -m, lanes.front()->nodes, lanes.front()->lane_id});
+    part_axes.push_back({u, m});
+    axis_parts.push_back(&part);
+    groups.push_back({BorderKind::kBeyondLastLane, m, lanes.back()->nodes, lanes.back()->lane_id, part.part_id});
+    groups.push_back({BorderKind::kBeforeFirstLane, -m, lanes.front()->nodes, lanes.front()->lane_id, part.part_id});
     for (int sign : {-1, +1}) {
       const BorderKind kind = sign < 0 ? BorderKind::kLaneStarts : BorderKind::kLaneEnds;
       const Eigen::Vector2d outward = double(sign) * u;
       // One end node per lane, in lane order; a jump across the border starts a new group.
-      BorderGroup current{kind, outward, {}, std::nullopt};
+      BorderGroup current{kind, outward, {}, std::nullopt, part.part_id};
       double ref = 0.0;
       for (const PlannerLane* l : lanes) {
         const PlannerNode* best = &l->nodes.front();
@@ -119,6 +130,62 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
       if (!current.nodes.empty()) groups.push_back(current);
     }
 
+  }
+
+  // Frontier candidates (for parts too irregular for the four straight borders): from every node,
+  // one lane distance along its part's axes, where the floor is known free and not yet cleaned,
+  // a first lane across that direction — as long as it stays within reach of the nodes.
+  std::vector<float> node_dist;
+  if (o.frontier_candidates && !view.parts.empty()) {
+    std::vector<uint8_t> mask(g.size(), 0);
+    for (const PlannerPart& part : view.parts)
+      for (const auto& l : part.lanes)
+        for (const auto& n : l.nodes) {
+          int c = 0, r = 0;
+          g.CellOf(n.position.x(), n.position.y(), &c, &r);
+          if (g.Contains(c, r)) mask[g.Index(c, r)] = 1;
+        }
+    node_dist = occupancy::DistanceToMask(g, mask);
+    std::vector<std::tuple<int, int, int>> seen_starts;
+    for (size_t k = 0; k < axis_parts.size(); ++k) {
+      const auto [u, m] = part_axes[k];
+      const Eigen::Vector2d dirs[4] = {u, -u, m, -m};
+      for (const auto& l : axis_parts[k]->lanes)
+        for (const auto& n : l.nodes)
+          for (int di = 0; di < 4; ++di) {
+            const Eigen::Vector2d ow = dirs[di];
+            const Eigen::Vector2d p = n.position + o.lane_distance * ow;
+            // Quantised start and direction: one frontier line per 0.3 m of border and direction.
+            const std::tuple<int, int, int> key{int(std::floor(p.dot(ow) / 0.1)),
+                                                int(std::floor(p.dot(Left(ow)) / o.lane_distance)), di + 4 * int(k)};
+            if (std::find(seen_starts.begin(), seen_starts.end(), key) != seen_starts.end()) continue;
+            int pc = 0, pr = 0;
+            g.CellOf(p.x(), p.y(), &pc, &pr);
+            if (!g.Contains(pc, pr) || node_dist[g.Index(pc, pr)] < o.lane_distance - 1.5 * g.resolution) continue;
+            if (view.cleaned->PassesAt(p) > 0 || !checker.IsValidExact(p, o.lane_margin)) continue;
+            seen_starts.push_back(key);
+            BorderGroup grp{BorderKind::kNodeFrontier, ow, {}, std::nullopt, axis_parts[k]->part_id};
+            grp.frontier = true;
+            grp.offset = p.dot(ow);
+            const double t0 = p.dot(Left(ow));
+            grp.t_lo = t0 - 10.0;
+            grp.t_hi = t0 + 10.0;
+            // The stretch is the run through p; the border nodes are those near the line.
+            grp.nodes.push_back(n);
+            groups.push_back(grp);
+          }
+    }
+  }
+  auto near_nodes = [&](const Eigen::Vector2d& p) {
+    int c = 0, r = 0;
+    g.CellOf(p.x(), p.y(), &c, &r);
+    return g.Contains(c, r) && node_dist[g.Index(c, r)] <= o.lane_distance + o.border_tolerance;
+  };
+  std::vector<PlannerNode> all_nodes;
+  for (const PlannerPart& part : view.parts)
+    for (const auto& l : part.lanes) all_nodes.insert(all_nodes.end(), l.nodes.begin(), l.nodes.end());
+
+  {
     for (const BorderGroup& grp : groups) {
       const Eigen::Vector2d ow = grp.outward, d = Left(ow);
       double c = -std::numeric_limits<double>::infinity();
@@ -129,22 +196,45 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
         t_hi = std::max(t_hi, n.position.dot(d));
       }
       c += o.lane_distance;
-      t_lo -= o.border_tolerance;
-      t_hi += o.border_tolerance;
+      // The start stays within border_tolerance of the border nodes; the far end may run on by
+      // first_lane_overrun (checked per direction below).
+      const double nodes_lo = t_lo - o.border_tolerance, nodes_hi = t_hi + o.border_tolerance;
+      t_lo -= std::max(o.border_tolerance, o.first_lane_overrun);
+      t_hi += std::max(o.border_tolerance, o.first_lane_overrun);
       auto at = [&](double off, double t) -> Eigen::Vector2d { return off * ow + t * d; };
+      if (grp.frontier) {
+        // The run through the seed point: walk both ways while the body fits and nodes are near.
+        c = grp.offset;
+        const double t0 = 0.5 * (grp.t_lo + grp.t_hi);
+        auto good = [&](double t) { return checker.IsValidExact(at(c, t), o.lane_margin) && near_nodes(at(c, t)); };
+        t_lo = t_hi = t0;
+        while (t_lo - step >= grp.t_lo && good(t_lo - step)) t_lo -= step;
+        while (t_hi + step <= grp.t_hi && good(t_hi + step)) t_hi += step;
+      }
       // Stretches of the first lane where the body fits over known-free cells.
       const int n = int(std::floor((t_hi - t_lo) / step));
       int run_begin = -1;
       for (int i = 0; i <= n + 1; ++i) {
-        const bool ok = i <= n && checker.IsValidExact(at(c, t_lo + i * step), o.lane_margin);
+        const bool ok = i <= n && (grp.frontier || checker.IsValidExact(at(c, t_lo + i * step), o.lane_margin));
         if (ok && run_begin < 0) run_begin = i;
         if (ok || run_begin < 0) continue;
-        const double ta = t_lo + run_begin * step, tb = t_lo + (i - 1) * step;
+        const double run_a = t_lo + run_begin * step, run_b = t_lo + (i - 1) * step;
         run_begin = -1;
-        if (tb - ta < o.min_lane_length - 1e-9) continue;
         for (int dir : {+1, -1}) {
+          double ta = run_a, tb = run_b;
+          if (!grp.frontier) {
+            // Driven +d the start is ta: not before the nodes' reach, the end not past the overrun.
+            if (dir > 0) {
+              ta = std::max(ta, nodes_lo);
+              tb = std::min(tb, nodes_hi - o.border_tolerance + o.first_lane_overrun);
+            } else {
+              tb = std::min(tb, nodes_hi);
+              ta = std::max(ta, nodes_lo + o.border_tolerance - o.first_lane_overrun);
+            }
+          }
+          if (tb - ta < o.min_lane_length - 1e-9) continue;
           PartCandidate cand;
-          cand.parent_part = part.part_id;
+          cand.parent_part = grp.part_id;
           cand.border = grp.kind;
           cand.border_lane_id = grp.lane_id;
           const double t_start = dir > 0 ? ta : tb, t_end = dir > 0 ? tb : ta;
@@ -154,9 +244,19 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
           cand.first_lane_length = tb - ta;
           cand.side = Left(heading).dot(ow) > 0 ? +1 : -1;
           std::vector<std::pair<double, int>> border;
-          for (const auto& bn : grp.nodes) {
-            const double t = bn.position.dot(d);
-            if (t >= ta - o.border_tolerance && t <= tb + o.border_tolerance) border.push_back({dir * t, bn.id});
+          if (grp.frontier) {
+            // Every node within reach of the first lane serves as its "previous lane".
+            for (const auto& bn : all_nodes) {
+              const double t = bn.position.dot(d), off = bn.position.dot(ow);
+              if (t >= ta - o.border_tolerance && t <= tb + o.border_tolerance && off < c &&
+                  c - off <= o.lane_distance + o.border_tolerance)
+                border.push_back({dir * t, bn.id});
+            }
+          } else {
+            for (const auto& bn : grp.nodes) {
+              const double t = bn.position.dot(d);
+              if (t >= ta - o.border_tolerance && t <= tb + o.border_tolerance) border.push_back({dir * t, bn.id});
+            }
           }
           std::sort(border.begin(), border.end());
           for (const auto& b : border) cand.border_node_ids.push_back(b.second);

@@ -1,5 +1,6 @@
 #include "meander/planner/transit_planner.hpp"
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
@@ -52,6 +53,44 @@ class SeededBoxSampler : public ob::StateSampler {
   Rng rng_;
 };
 
+// Motions are checked by exactly the function that checks the final path (FootprintChecker's
+// segment test), so that OMPL and our own dense check can never disagree on a segment.
+class FootprintMotionValidator : public ob::MotionValidator {
+ public:
+  FootprintMotionValidator(const ob::SpaceInformationPtr& si, const FootprintChecker& checker, double margin)
+      : ob::MotionValidator(si), checker_(checker), margin_(margin) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = checker_.IsSegmentValid(XY(s1), XY(s2), margin_);
+    if (!ok) ++invalid_;
+    ++valid_;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    const Eigen::Vector2d a = XY(s1), b = XY(s2);
+    const double len = (b - a).norm();
+    const int n = std::max(1, int(std::ceil(len / (0.25 * checker_.geometry().resolution))));
+    for (int i = 0; i <= n; ++i) {
+      if (!checker_.IsValid(a + (b - a) * (double(i) / n), margin_)) {
+        const double t = std::max(0.0, double(i - 1) / n);
+        if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, t, last_valid.first);
+        last_valid.second = t;
+        ++invalid_;
+        return false;
+      }
+    }
+    ++valid_;
+    return true;
+  }
+
+ private:
+  static Eigen::Vector2d XY(const ob::State* s) {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    return {v->values[0], v->values[1]};
+  }
+  const FootprintChecker& checker_;
+  double margin_;
+};
+
 // OMPL keeps these generators protected; subclasses seed them per query.
 class SeededRRTConnect : public og::RRTConnect {
  public:
@@ -70,9 +109,9 @@ class SeededSimplifier : public og::PathSimplifier {
 // The nearest point to p (cell centres, ties by index) with the full margin, reachable from p on
 // a straight segment valid with the end margin.
 std::optional<Eigen::Vector2d> NearestFullMargin(const FootprintChecker& checker, const Eigen::Vector2d& p,
-                                                 const TransitPlannerOptions& o) {
+                                                 const TransitPlannerOptions& o, double end_margin) {
   if (checker.IsValid(p, o.margin)) return p;
-  if (!checker.IsValidExact(p, o.end_margin)) return std::nullopt;
+  if (!checker.IsValidExact(p, end_margin)) return std::nullopt;
   const auto& g = checker.geometry();
   int pc = 0, pr = 0;
   g.CellOf(p.x(), p.y(), &pc, &pr);
@@ -94,7 +133,7 @@ std::optional<Eigen::Vector2d> NearestFullMargin(const FootprintChecker& checker
             [](const Cand& a, const Cand& b) { return a.d != b.d ? a.d < b.d : a.index < b.index; });
   for (const Cand& c : cands) {
     const Eigen::Vector2d q = g.CellCenter(c.index);
-    if (checker.IsSegmentValidExact(p, q, o.end_margin)) return q;
+    if (checker.IsSegmentValidExact(p, q, end_margin)) return q;
   }
   return std::nullopt;
 }
@@ -130,12 +169,12 @@ TransitResult TransitPlanner::Plan(const FootprintChecker& checker, const Eigen:
                                    const std::function<bool()>& stop) const {
   const TransitPlannerOptions& o = options_;
   TransitResult result;
-  const auto s = NearestFullMargin(checker, start, o);
+  const auto s = NearestFullMargin(checker, start, o, o.start_margin);
   if (!s) {
     result.status = TransitStatus::kInvalidStart;
     return result;
   }
-  const auto g = NearestFullMargin(checker, goal, o);
+  const auto g = NearestFullMargin(checker, goal, o, o.end_margin);
   if (!g) {
     result.status = TransitStatus::kInvalidGoal;
     return result;
@@ -165,8 +204,7 @@ TransitResult TransitPlanner::Plan(const FootprintChecker& checker, const Eigen:
       const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
       return checker.IsValid({v->values[0], v->values[1]}, margin);
     });
-    // Motions are checked every quarter cell (the resolution is a fraction of the extent).
-    si->setStateValidityCheckingResolution(0.25 * geo.resolution / space->getMaximumExtent());
+    si->setMotionValidator(std::make_shared<FootprintMotionValidator>(si, checker, margin));
     si->setup();
     ob::ScopedState<ob::RealVectorStateSpace> st(space), gl(space);
     SetXY(st, *s);
@@ -210,10 +248,11 @@ TransitResult TransitPlanner::Plan(const FootprintChecker& checker, const Eigen:
   push(goal);
   // Our own dense check, independent of OMPL's motion validator.
   for (size_t i = 1; i < full.size(); ++i) {
-    const bool end_segment = (i == 1 && !checker.IsValid(start, o.margin)) ||
-                             (i + 1 == full.size() && !checker.IsValid(goal, o.margin));
-    const bool valid = end_segment ? checker.IsSegmentValidExact(full[i - 1], full[i], o.end_margin)
-                                   : checker.IsSegmentValid(full[i - 1], full[i], o.margin);
+    const bool from_start = i == 1 && !checker.IsValid(start, o.margin);
+    const bool to_goal = i + 1 == full.size() && !checker.IsValid(goal, o.margin);
+    const bool valid = from_start ? checker.IsSegmentValidExact(full[i - 1], full[i], o.start_margin)
+                       : to_goal  ? checker.IsSegmentValidExact(full[i - 1], full[i], o.end_margin)
+                                  : checker.IsSegmentValid(full[i - 1], full[i], o.margin);
     if (!valid) {
       result.status = TransitStatus::kInvalidPath;
       return result;

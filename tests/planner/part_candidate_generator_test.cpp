@@ -68,7 +68,9 @@ Scene RoomWithOnePart() {
 
 TEST(PartCandidateGenerator, RoomWithOneCleanedPartYieldsACandidateAlongEachUncleanedBorder) {
   const Scene s = RoomWithOnePart();
-  const auto cands = PartCandidateGenerator().Generate(s.view);
+  PartCandidateOptions o;
+  o.frontier_candidates = false;  // the four straight borders only
+  const auto cands = PartCandidateGenerator(o).Generate(s.view);
   std::map<BorderKind, std::vector<PartCandidate>> by_border;
   for (const auto& c : cands) by_border[c.border].push_back(c);
   ASSERT_EQ(by_border.size(), 4u);
@@ -105,6 +107,42 @@ TEST(PartCandidateGenerator, RoomWithOneCleanedPartYieldsACandidateAlongEachUncl
     EXPECT_FALSE(c.border_lane_id.has_value());
   }
   for (const auto& c : by_border[BorderKind::kLaneEnds]) EXPECT_NEAR(c.start.x, 4.8, 1e-9);
+}
+
+TEST(PartCandidateGenerator, AnIrregularPartOfShortLanesStillYieldsFrontierCandidates) {
+  Scene s;
+  s.belief = MakeBelief(-0.5, -0.5, 6.5, 4.5, 0.05, CellState::kUnknown);
+  AddRoom(s.belief, {0.0, 0.0}, {6.0, 4.0});
+  s.checker = std::make_unique<FootprintChecker>(s.belief, kRadius);
+  s.cleaned = std::make_unique<occupancy::PortCoverage>(s.belief.geometry, 0.3);
+  // A staircase: lanes of 0.3 m, each shifted 0.3 m along: no straight border is 0.6 m long.
+  PlannerPart part;
+  int id = 0;
+  for (int k = 0; k < 6; ++k) {
+    PlannerLane lane;
+    lane.lane_id = k;
+    const double x0 = 1.0 + 0.3 * k, y = 1.0 + 0.3 * k;
+    for (int i = 0; i <= 3; ++i) lane.nodes.push_back({id++, {x0 + 0.1 * i, y}});
+    for (int i = 0; i <= 30; ++i) s.cleaned->AddPose({x0 + 0.01 * i, y, 0.0});
+    s.cleaned->Break();
+    part.lanes.push_back(lane);
+  }
+  s.view.parts.push_back(part);
+  s.view.belief = &s.belief;
+  s.view.checker = s.checker.get();
+  s.view.cleaned = s.cleaned.get();
+  PartCandidateOptions o;
+  o.frontier_candidates = false;
+  EXPECT_TRUE(PartCandidateGenerator(o).Generate(s.view).empty());
+  const auto cands = PartCandidateGenerator().Generate(s.view);
+  ASSERT_FALSE(cands.empty());
+  for (const auto& c : cands) {
+    EXPECT_EQ(c.border, BorderKind::kNodeFrontier);
+    EXPECT_GE(c.first_lane_length, 0.6 - 1e-9) << c;
+    EXPECT_FALSE(c.border_node_ids.empty()) << c;
+    EXPECT_EQ(s.cleaned->PassesAt(c.start.position()), 0) << c;
+    EXPECT_TRUE(DiskOverKnownFree(s.belief, c.start.position(), kRadius)) << c;
+  }
 }
 
 TEST(PartCandidateGenerator, PredictedLanesAreNeverLongerThanTheLaneBefore) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "meander/core/random.hpp"
 #include "testing/belief_maps.hpp"
 
 namespace meander::planner {
@@ -52,6 +53,31 @@ TEST(TransitPlanner, FindsAPathThroughAnEightyCentimetreDoor) {
     // Through the door the shortest path is about 4.4 m.
     EXPECT_LT(r.length, 6.0) << "seed " << seed;
     EXPECT_NEAR(r.length, PathLength(r.path), 1e-12);
+  }
+}
+
+TEST(TransitPlanner, EverySeedFindsTheDoorAndStaysCollisionFree) {
+  // The planner's own dense check and OMPL's motion validator are the same cell traversal, so no
+  // seed may end in invalid_path (simplification shortcuts are pieces of valid segments).
+  const auto belief = TwoRooms(true);
+  const FootprintChecker checker(belief, kRadius);
+  const TransitPlanner planner;
+  for (uint32_t seed = 1; seed <= 300; ++seed) {
+    const TransitResult r = planner.Plan(checker, {1.0, 2.7}, {5.0, 2.7}, seed);
+    ASSERT_EQ(r.status, TransitStatus::kExact) << "seed " << seed;
+    ASSERT_TRUE(PathCollisionFree(belief, r)) << "seed " << seed;
+  }
+}
+
+TEST(FootprintChecker, SegmentCheckIsConsistentUnderSubdivision) {
+  const auto belief = TwoRooms(true);
+  const FootprintChecker checker(belief, kRadius);
+  Rng rng(5);
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector2d a(rng.Uniform(0.0, 6.1), rng.Uniform(0.0, 3.0)), b(rng.Uniform(0.0, 6.1), rng.Uniform(0.0, 3.0));
+    if (!checker.IsSegmentValid(a, b, 0.04)) continue;
+    const double t0 = rng.Uniform(), t1 = rng.Uniform();
+    EXPECT_TRUE(checker.IsSegmentValid(a + t0 * (b - a), a + t1 * (b - a), 0.04)) << k;
   }
 }
 

@@ -9,6 +9,7 @@
 // Everything is on the plan's own grid, so cells compare one to one.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "meander/core/pose2.hpp"
@@ -51,5 +52,11 @@ struct CoverageReport {
 };
 
 CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::PortCoverage& cleaned);
+
+// A dock for a plan without one (issue 5): a collision-free pose beside a wall, heading along it,
+// in the largest connected free region; deterministic (the candidate nearest the region's
+// centroid, ties by cell index). The body keeps wall_gap [m] from the wall. nullopt when no
+// collision-free position exists.
+std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOptions& options, double wall_gap = 0.05);
 
 }  // namespace meander::eval

@@ -35,6 +35,12 @@ io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floo
 // The passes per cell, clamped to 255, as `mode: raw` PGM + YAML (yaml_path ends in .yaml).
 void WriteCoverageCountMap(const occupancy::PortCoverage& cleaned, const std::string& yaml_path);
 
+// The robot's own occupancy map (free tinted blue, occupied dark red; unknown untouched) and its
+// estimated path (blue) over the true plan, with the true path thin grey for comparison.
+io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGrid2D& belief,
+                      const std::vector<Pose2>& estimated_path, const std::vector<PathStretch>& true_path,
+                      const CoverageDrawOptions& options = {});
+
 // Distinct colour of part k (cycled).
 io::Rgb PartColour(int part);
 

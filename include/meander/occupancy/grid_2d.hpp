@@ -68,3 +68,13 @@ struct OccupancyGrid2D {
 };
 
 }  // namespace meander::occupancy
+
+namespace meander::occupancy {
+
+// Closes the pinholes a sparse ring of beams leaves in seen free space: an unknown cell with at
+// least min_free_neighbours of its 8 neighbours free becomes free, repeated `passes` times.
+// Occupied cells never change, and a pinhole next to an obstacle stays unknown unless enough free
+// cells surround it. For planning views; the octree itself keeps what was measured.
+OccupancyGrid2D FillUnknownPinholes(const OccupancyGrid2D& grid, int min_free_neighbours = 6, int passes = 2);
+
+}  // namespace meander::occupancy

@@ -31,8 +31,8 @@ class PortCoverage {
   // Passes per cell (saturating at 65535).
   const std::vector<uint16_t>& passes() const { return passes_; }
   uint16_t PassesAt(const Eigen::Vector2d& p) const;
-  size_t CleanedCells() const;   // cells with >= 1 pass
-  size_t RepeatedCells() const;  // cells with >= 2 passes
+  size_t CleanedCells() const { return cleaned_cells_; }    // cells with >= 1 pass
+  size_t RepeatedCells() const { return repeated_cells_; }  // cells with >= 2 passes
   double CleanedArea() const { return CleanedCells() * geometry_.cell_area(); }  // [m^2]
   // Share of cleaned cells covered in two or more separate passes (0 when nothing is cleaned).
   double RepeatedShare() const;
@@ -48,6 +48,7 @@ class PortCoverage {
   std::vector<uint16_t> passes_;
   std::vector<int64_t> last_step_;  // step that last covered the cell, -2 = never
   int64_t step_ = 0;
+  size_t cleaned_cells_ = 0, repeated_cells_ = 0;
   bool has_last_ = false;
   Pose2 last_;
 };

@@ -28,7 +28,8 @@ class FootprintChecker {
   double Clearance(const Eigen::Vector2d& p) const;
   // The body disk plus margin lies over known-free space.
   bool IsValid(const Eigen::Vector2d& p, double margin) const { return Clearance(p) >= radius_ + margin; }
-  // Every point of the segment, sampled at a quarter cell, is valid.
+  // Every cell the segment passes through is valid (exact traversal; a piece of a valid segment
+  // is valid).
   bool IsSegmentValid(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double margin) const;
 
   // Exact: the disk of radius + margin overlaps no non-free cell's square (nor leaves the grid).

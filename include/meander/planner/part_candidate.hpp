@@ -34,6 +34,7 @@ enum class BorderKind {
   kBeforeFirstLane,  // parallel, on the other side of its first lane
   kLaneStarts,       // across the part's lanes, past the ends with the smaller lane coordinate
   kLaneEnds,         // across, past the ends with the larger lane coordinate
+  kNodeFrontier,     // a lane distance from some nodes, across one of the part's axes (irregular parts)
 };
 const char* ToString(BorderKind k);
 

@@ -28,10 +28,14 @@ struct PartCandidateOptions {
   double port_width = 0.3;        // [m] suction port (DESIGN.md §5)
   double lane_margin = 0.02;      // [m] clearance beyond the body a lane needs on the belief map
   double min_lane_length = 0.6;   // [m] shorter stretches give no candidate
-  double border_tolerance = 0.15;  // [m] how far a first lane may reach past the outermost border node
+  double border_tolerance = 0.15;  // [m] how far a first lane may START past the outermost border node
+  // [m] how far its far end may run past the last border node (odometry and the nearest border
+  // nodes carry it; without it a small part in clutter only ever spawns small parts)
+  double first_lane_overrun = 0.15;
   double end_group_tolerance = 0.15;  // [m] lane ends further apart (across the border) start a new group
   int max_predicted_lanes = 40;   // lanes predicted per candidate
   double unknown_weight = 0.5;    // gain weight of uncleaned cells no beam has seen yet
+  bool frontier_candidates = true;  // also lines a lane distance from single nodes (irregular parts)
 
   template <class V>
   void Visit(V& v) {
@@ -40,9 +44,11 @@ struct PartCandidateOptions {
     v("lane_margin", lane_margin, 0.0, 0.5, "clearance beyond the body a candidate lane needs [m] (0.02)");
     v("min_lane_length", min_lane_length, 0.1, 10.0, "shortest first lane of a candidate [m] (0.6)");
     v("border_tolerance", border_tolerance, 0.0, 1.0, "reach of a first lane past the outermost border node [m] (0.15)");
+    v("first_lane_overrun", first_lane_overrun, 0.0, 20.0, "a first lane's far end may run this far past the border nodes [m] (0.15)");
     v("end_group_tolerance", end_group_tolerance, 0.01, 2.0, "lane ends this far apart across the border form separate borders [m] (0.15)");
     v("max_predicted_lanes", max_predicted_lanes, 1, 1000, "lanes predicted per candidate (40)");
     v("unknown_weight", unknown_weight, 0.0, 1.0, "gain weight of unseen uncleaned cells (0.5)");
+    v("frontier_candidates", frontier_candidates, "also propose first lanes a lane distance from single nodes");
   }
 };
 

@@ -29,7 +29,10 @@ namespace meander::planner {
 
 struct TransitPlannerOptions {
   double margin = 0.04;          // [m] inflation of the body for transit (beyond its radius)
-  double end_margin = 0.0;       // [m] inflation allowed on the straight end segments
+  double end_margin = 0.0;       // [m] inflation allowed on the straight segment to the goal
+  // [m] inflation allowed on the straight segment from the start: negative, because the robot IS
+  // there — a belief obstacle under its own estimated disk is the estimate's error, not a wall.
+  double start_margin = -0.06;
   double end_search_radius = 0.4;  // [m] how far to look for a full-margin point near start/goal
   int max_iterations = 20000;    // planner iterations (budget; deterministic, unlike a time limit)
   double range = 0.5;            // [m] RRT-Connect's extension step
@@ -38,7 +41,8 @@ struct TransitPlannerOptions {
   template <class V>
   void Visit(V& v) {
     v("margin", margin, 0.0, 0.5, "inflation of the robot disk for transit paths [m] (0.04)");
-    v("end_margin", end_margin, 0.0, 0.5, "inflation allowed on the end segments to start and goal [m] (0)");
+    v("end_margin", end_margin, 0.0, 0.5, "inflation allowed on the straight segment to the goal [m] (0)");
+    v("start_margin", start_margin, -0.15, 0.5, "inflation allowed on the straight segment from the start [m] (-0.06)");
     v("end_search_radius", end_search_radius, 0.0, 2.0, "search radius for a full-margin point near start/goal [m] (0.4)");
     v("max_iterations", max_iterations, 10, 10000000, "RRT-Connect iteration budget per query (20000)");
     v("range", range, 0.02, 10.0, "RRT-Connect extension step [m] (0.5)");

@@ -1,0 +1,66 @@
+#pragma once
+// A whole-apartment cleaning run for one seed (issue 5): the simulated robot in the floor plan
+// (world side) driven by the robot-side upper layer (planner::ApartmentCleaner), and the coverage
+// accounting of DESIGN.md §5 from the TRUE poses (and, separately, from the estimated ones). This
+// file is where the two sides meet; the robot side gets only the RobotInterface.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "meander/eval/coverage.hpp"
+#include "meander/eval/coverage_drawing.hpp"
+#include "meander/eval/part_experiment.hpp"
+#include "meander/occupancy/grid_2d.hpp"
+#include "meander/planner/apartment_cleaner.hpp"
+#include "meander/sim/simulated_robot.hpp"
+#include "meander/topomap/landmark_selector.hpp"
+#include "meander/world/floor_plan.hpp"
+#include "meander/world/panoramic_renderer.hpp"
+#include "meander/world/range_sensor.hpp"
+
+namespace meander::eval {
+
+struct CleaningRunConfig {
+  planner::ApartmentCleanerConfig cleaner;  // robot side
+  sim::SimulatedRobotOptions sim;           // world side
+  world::RangeSensorOptions range;
+  localization::ParticleFilterOptions filter;
+  topomap::LandmarkSelectorOptions landmarks;
+  CoverageOptions coverage;
+  Pose2 dock;                               // true start = the robot's known start (§3.1)
+};
+
+struct CleaningRunResult {
+  uint64_t seed = 0;
+  CleanableFloor floor;
+  CoverageReport truth;                     // from the true poses
+  CoverageReport belief;                    // from the estimated poses, against the same floor
+  std::unique_ptr<occupancy::PortCoverage> true_cleaned;
+  std::unique_ptr<occupancy::PortCoverage> belief_cleaned;
+  std::vector<PathStretch> true_path;       // by mode: part k or transit (-1)
+  std::vector<Pose2> estimated_path;
+  occupancy::OccupancyGrid2D belief_grid;   // the robot's own 2-D occupancy at the end
+  std::string occupancy_bt;                 // the octree, OctoMap binary
+  std::vector<planner::PartRecord> parts;
+  std::vector<planner::DecisionRecord> decisions;
+  double path_length_m = 0.0;               // true
+  double transit_length_m = 0.0;            // true, transit and return
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double dock_error_m = 0.0;                // true final position vs the dock
+  bool returned_home = false;
+  int collisions = 0;
+  int turns = 0;                            // turns on the spot (true path, heading change > 45° without moving)
+  double turn_angle_rad = 0.0;              // total |heading change| of the true path
+  int nodes = 0;
+  std::string topomap_json;                 // nodes with estimate, truth, part, lane
+};
+
+// progress: (status, coverage of the cleanable floor so far by the truth) every cycle.
+CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunConfig& config, uint64_t seed,
+                              const HomingFactory& homing, const world::PanoramicRenderer* renderer,
+                              const std::function<void(const planner::CleanerStatus&, double)>& progress = {});
+
+}  // namespace meander::eval

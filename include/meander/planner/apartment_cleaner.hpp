@@ -1,0 +1,191 @@
+#pragma once
+// The upper layer (paper §10.1, DESIGN.md §2): cleans a whole apartment with adjoining meander
+// parts. Robot side — it sees the body only through control::RobotInterface and knows only what
+// it built itself:
+//   1. the first part starts at the dock along the wall (§4.1, range correction on lane 0);
+//   2. while it cleans, the range readings of every map node go into the occupancy octree at the
+//      node's ESTIMATED pose, the body's estimated footprint is marked free, and the suction port
+//      at the estimated poses is the belief of what was cleaned;
+//   3. when a part ends, the PartCandidateGenerator proposes first lanes along the parts'
+//      borders, the objective ranks them against the transit cost, OMPL plans the transit to the
+//      best (a failed plan drops the candidate), the PathFollower drives it while the particle
+//      filter corrects by homing against map nodes around the robot (§10.1: "continuously
+//      updating the position estimate by referring to nearby landmark views");
+//   4. the next part starts there, its first lane guided by the border lane's nodes;
+//   5. when no candidate is worth a part, the robot returns to the dock (§10.1).
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "meander/control/lane_controller.hpp"
+#include "meander/control/robot_interface.hpp"
+#include "meander/core/robot_geometry.hpp"
+#include "meander/homing/homing_method.hpp"
+#include "meander/localization/particle_filter.hpp"
+#include "meander/meander/meander_part.hpp"
+#include "meander/meander/meander_part_options.hpp"
+#include "meander/occupancy/occupancy_map.hpp"
+#include "meander/occupancy/port_coverage.hpp"
+#include "meander/planner/part_candidate_generator.hpp"
+#include "meander/planner/part_objective.hpp"
+#include "meander/planner/path_follower.hpp"
+#include "meander/planner/transit_planner.hpp"
+#include "meander/topomap/landmark_selector.hpp"
+#include "meander/topomap/topo_metric_map.hpp"
+
+namespace meander::planner {
+
+struct ApartmentCleanerOptions {
+  int max_parts = 80;                 // safety limit on meander parts
+  double max_sim_time = 6 * 3600.0;   // [s] safety limit of simulated time
+  int lane_snapshots = 200;           // max snapshots per lane in a clean run (the §8.2 experiment: 20)
+  int part_lanes = 100;               // max lanes per part in a clean run (the §8.2 experiment: 14)
+  double port_width = 0.3;            // [m] suction port for the belief of what was cleaned (DESIGN.md §5)
+  double belief_extent = 25.0;        // [m] the belief maps cover +-this around the dock
+  double belief_resolution = 0.05;    // [m] 2-D planning grid
+  double scan_spacing = 0.05;         // [m] travel between occupancy updates on transit / footprint marks
+  bool corrections = true;            // homing corrections on transit paths
+  double transit_correction_distance = 0.1;  // [m] a homing correction every D on transit (§3.3: D = 0.1)
+  double transit_landmark_radius = 1.0;       // [m] landmarks for transit corrections within this
+  int transit_landmark_sectors = 4;           // at most one per sector: constraints in different directions (§10.4)
+  int max_replans = 2;                // a bumped transit is re-planned this often, then dropped
+  double min_part_gain = 0.05;        // [m^2] a part that cleaned less drops its start (no retry loops)
+  double drop_radius = 0.15;          // [m] candidates starting this close to a dropped one are skipped
+  double backoff = 0.05;              // [m] reverse this far after a bump before planning a transit
+  int extra_lanes = 2;                // a planned part may run this many lanes beyond its prediction
+
+  template <class V>
+  void Visit(V& v) {
+    v("max_parts", max_parts, 1, 100000, "safety limit on meander parts per run (80)");
+    v("max_sim_time", max_sim_time, 1.0, 1e7, "safety limit of simulated time [s] (6 h)");
+    v("lane_snapshots", lane_snapshots, 2, 100000, "max snapshots per lane in a clean run (200; the §8.2 experiment: 20)");
+    v("part_lanes", part_lanes, 1, 100000, "max lanes per part in a clean run (100; §8.2: 14)");
+    v("port_width", port_width, 0.05, 2.0, "suction port width for the belief of what was cleaned [m] (DESIGN.md §5: 0.3)");
+    v("belief_extent", belief_extent, 2.0, 500.0, "belief maps cover +- this around the dock [m] (25)");
+    v("belief_resolution", belief_resolution, 0.01, 0.5, "2-D planning grid cell [m] (0.05)");
+    v("scan_spacing", scan_spacing, 0.005, 1.0, "travel between occupancy updates on transit [m] (0.05)");
+    v("corrections", corrections, "homing corrections on transit paths");
+    v("transit_correction_distance", transit_correction_distance, 0.01, 10.0, "homing correction spacing on transit [m] (§3.3: 0.1)");
+    v("transit_landmark_radius", transit_landmark_radius, 0.1, 10.0, "landmark search radius on transit [m] (1.0)");
+    v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
+    v("max_replans", max_replans, 0, 100, "re-plans of a bumped transit before the candidate is dropped (2)");
+    v("min_part_gain", min_part_gain, 0.0, 100.0, "a part cleaning less than this drops its start [m^2] (0.05)");
+    v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
+    v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
+    v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (2)");
+  }
+};
+
+// Everything the upper layer needs, gathered (the app fills it from its configuration).
+struct ApartmentCleanerConfig {
+  RobotGeometry robot;
+  meander::MeanderPartOptions part;
+  control::LaneControllerOptions controller;
+  occupancy::OccupancyMapOptions occupancy;
+  TransitPlannerOptions transit;
+  PartCandidateOptions candidates;
+  AreaVsTransitOptions objective;
+  PathFollowerOptions follower;
+  ApartmentCleanerOptions cleaner;
+};
+
+enum class CleanerMode { kPart, kTransit, kReturn, kDone };
+const char* ToString(CleanerMode m);
+
+struct CleanerStatus {
+  CleanerMode mode = CleanerMode::kPart;
+  int part = 0;                 // current (or last) part id
+  int parts_done = 0;
+  SimTime time = 0.0;           // [s]
+  double belief_cleaned_m2 = 0.0;  // [m^2] by the robot's own account
+};
+
+struct PartRecord {
+  int part_id = 0;
+  int parent = -1;              // the part it adjoins (-1: the dock part)
+  std::string border;           // which border of the parent
+  std::string end;              // why it ended
+  int lanes = 0;
+  int nodes = 0;
+  double predicted_gain_m2 = 0.0;
+  double belief_gain_m2 = 0.0;  // what the belief says it cleaned
+};
+
+struct DecisionRecord {
+  double wall_seconds = 0.0;        // generation + ranking + OMPL for this decision
+  double ompl_seconds = 0.0;
+  int candidates = 0;
+  int ranked = 0;
+  int plans_failed = 0;
+  bool chosen = false;
+};
+
+class ApartmentCleaner {
+ public:
+  // All references must outlive the cleaner. The filter starts at the dock (§3.1); seed drives the
+  // planner's own random stream (transit queries).
+  ApartmentCleaner(const ApartmentCleanerConfig& config, control::RobotInterface& robot,
+                   localization::ParticleFilter& filter, topomap::TopoMetricMap& map,
+                   topomap::LandmarkSelector& landmarks, homing::HomingMethod& homing, uint64_t seed);
+  ~ApartmentCleaner();
+  ApartmentCleaner(const ApartmentCleaner&) = delete;
+  ApartmentCleaner& operator=(const ApartmentCleaner&) = delete;
+
+  // Runs the whole cleaning; on_cycle (may be empty) after every control cycle.
+  void Run(const std::function<void(const CleanerStatus&)>& on_cycle);
+
+  const occupancy::OccupancyMap& occupancy() const { return occupancy_; }
+  // The current 2-D view of the occupancy map (planning grid).
+  occupancy::OccupancyGrid2D BeliefGrid() const;
+  const occupancy::PortCoverage& belief_cleaned() const { return *cleaned_; }
+  const std::vector<Pose2>& estimated_path() const { return estimated_path_; }
+  const std::vector<PartRecord>& parts() const { return parts_; }
+  const std::vector<DecisionRecord>& decisions() const { return decisions_; }
+  double transit_length() const { return transit_length_; }  // [m] estimated, transit and return
+  bool returned_home() const { return returned_home_; }
+  int transit_bumps() const { return transit_bumps_; }
+  const CleanerStatus& status() const { return status_; }
+
+ private:
+  void Cycle(const std::function<void(const CleanerStatus&)>& on_cycle);
+  void AbsorbNewNodes();
+  void NoteEstimate();
+  // max_lanes > 0 caps the part's lanes.
+  bool RunPart(const meander::PartSpec& spec, const std::function<void(const CleanerStatus&)>& on_cycle,
+               PartRecord record, int max_lanes);
+  // Drives a planned path; false when the bumper fired.
+  bool Follow(const std::vector<Eigen::Vector2d>& path, std::optional<double> heading,
+              const std::function<void(const CleanerStatus&)>& on_cycle);
+  bool OutOfTime() const;
+  // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
+  void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
+  std::vector<PlannerPart> PlannerParts() const;
+  bool Dropped(const PartCandidate& c) const;
+
+  ApartmentCleanerConfig config_;
+  control::RobotInterface& robot_;
+  localization::ParticleFilter& filter_;
+  topomap::TopoMetricMap& map_;
+  topomap::LandmarkSelector& landmarks_;
+  homing::HomingMethod& homing_;
+  Rng rng_;
+  occupancy::OccupancyMap occupancy_;
+  std::unique_ptr<occupancy::PortCoverage> cleaned_;
+  std::vector<Pose2> estimated_path_;
+  std::vector<PartRecord> parts_;
+  std::vector<DecisionRecord> decisions_;
+  std::vector<Pose2> dropped_;
+  Pose2 dock_;
+  Pose2 last_mark_;
+  int absorbed_nodes_ = 0;
+  double transit_length_ = 0.0;
+  bool returned_home_ = false;
+  int transit_bumps_ = 0;
+  bool bumped_ = false;  // the last motion ended at the bumper
+  CleanerStatus status_;
+};
+
+}  // namespace meander::planner

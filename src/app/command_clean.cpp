@@ -1,0 +1,205 @@
+// `meander clean PLAN --out DIR`: the whole-apartment cleaning run (issue 5, paper §10.1): meander
+// parts one after another, placed by the robot's own planner on its own maps, OMPL transit paths
+// between them, and home to the dock. Writes the coverage picture and map, the robot's maps, a
+// summary and metrics.
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "common_flags.hpp"
+#include "meander/core/error.hpp"
+#include "meander/core/progress.hpp"
+#include "meander/eval/coverage_run.hpp"
+#include "meander/io/atomic_file.hpp"
+#include "meander/occupancy/ros_map_writer.hpp"
+#include "part_outputs.hpp"
+#include "plan_argument.hpp"
+
+namespace meander::app {
+namespace {
+
+struct CleanFlags {
+  std::string homing = "noise";
+  std::string localization = "filter";
+  std::string dock;  // "x,y,theta"
+};
+
+Pose2 ParseDock(const std::string& s) {
+  double x = 0, y = 0, th = 0;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%lf,%lf,%lf%c", &x, &y, &th, &tail) != 3)
+    throw InputError("command line", "--dock", "'" + s + "' is not x,y,theta (metres, metres, radians)");
+  return {x, y, WrapAngle(th)};
+}
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+void RegisterCleanCommand(CLI::App& app) {
+  auto plan_arg = std::make_shared<PlanArgument>();
+  auto flags = std::make_shared<CommonFlags>();
+  auto clean = std::make_shared<CleanFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "clean", "Clean a whole apartment: adjoining meander parts, OMPL transit paths, coverage maps (paper §10.1)");
+  AddPlanArgument(cmd, *plan_arg);
+  AddOutFlag(cmd, *flags, true, "Output folder");
+  AddSeedFlag(cmd, *flags);
+  AddConfigFlags(cmd, *flags);
+  cmd->add_option("--homing", clean->homing, "Homing method: minwarp (rendered views, §2) or noise (§5.4 model)")
+      ->capture_default_str();
+  cmd->add_option("--localization", clean->localization,
+                  "filter (particle filter, §3) or perfect (noise-free odometry, no corrections: the planner's "
+                  "share of missed floor)")
+      ->capture_default_str();
+  cmd->add_option("--dock", clean->dock, "Start pose x,y,theta (default: the plan's dock, else one chosen)");
+  cmd->callback([plan_arg, flags, clean]() {
+    AppConfig config = LoadAppConfig(*flags);
+    if (clean->localization != "filter" && clean->localization != "perfect")
+      throw InputError("command line", "--localization",
+                       "'" + clean->localization + "' is not a localization mode; allowed: filter, perfect");
+    const eval::HomingFactory homing = MakeHomingFactory(clean->homing, config);
+    const world::FloorPlan plan = LoadPlanArgument(*plan_arg);
+
+    eval::CleaningRunConfig c;
+    c.cleaner.robot = config.robot;
+    c.cleaner.part = config.part;
+    c.cleaner.controller = config.control;
+    c.cleaner.occupancy = config.occupancy;
+    c.cleaner.transit = config.transit;
+    c.cleaner.candidates = config.candidates;
+    c.cleaner.objective = config.objective;
+    c.cleaner.follower = config.follower;
+    c.cleaner.cleaner = config.cleaner;
+    c.sim = config.sim;
+    c.range = config.range;
+    c.filter = config.filter;
+    c.landmarks = config.landmarks;
+    c.coverage.port_width = config.cleaner.port_width;
+    c.coverage.robot_radius = config.robot.radius();
+    c.coverage.robot_height = config.robot.height;
+    c.cleaner.occupancy.max_range = config.range.max_range;
+    if (clean->localization == "perfect") {
+      // The wheels move exactly as commanded and the filter predicts without spread: the estimate
+      // IS the true pose, and the robot side still never reads it.
+      c.sim.noise.eta_left = c.sim.noise.eta_right = c.sim.noise.epsilon = 0.0;
+      c.filter.k_odo = c.filter.k_odo_first_lane = 0.0;
+      c.cleaner.part.corrections = false;
+      c.cleaner.cleaner.corrections = false;
+    }
+    std::string dock_source = "--dock";
+    if (!clean->dock.empty()) {
+      c.dock = ParseDock(clean->dock);
+    } else if (plan.dock) {
+      c.dock = *plan.dock;
+      dock_source = "plan";
+    } else {
+      const auto d = eval::ChooseDock(plan, c.coverage);
+      if (!d) throw InputError(plan.source, "", "no collision-free position for the robot anywhere on the plan");
+      c.dock = *d;
+      dock_source = "chosen";
+    }
+    {
+      const eval::CleanableFloor f = eval::ComputeCleanableFloor(plan, c.dock, c.coverage);
+      if (!f.dock_reachable && f.cleanable_cells == 0)
+        throw InputError(dock_source == "plan" ? plan.source : "command line", dock_source == "plan" ? "dock" : "--dock",
+                         "the dock (" + Fixed(c.dock.x, 3) + ", " + Fixed(c.dock.y, 3) +
+                             ") is not a collision-free robot position");
+    }
+    const auto renderer = MakeRendererFor(clean->homing, config, plan);
+    io::EnsureDirectory(flags->out);
+
+    ProgressBar bar("clean", 100.0);
+    const eval::CleaningRunResult r = eval::RunCleaning(
+        plan, c, flags->seed, homing, renderer.get(), [&bar](const planner::CleanerStatus& s, double cov) {
+          bar.Update(100.0 * cov, "t " + Fixed(s.time / 60.0, 1) + " min, part " + std::to_string(s.part) + " " +
+                                      planner::ToString(s.mode));
+        });
+    bar.Finish();
+
+    const std::string dir = flags->out + "/";
+    eval::CoverageDrawOptions draw;
+    draw.robot_radius = config.robot.radius();
+    draw.robot_height = config.robot.height;
+    draw.title = plan.name + ": coverage " + Fixed(100 * r.truth.coverage, 1) + " %, repeated " +
+                 Fixed(100 * r.truth.repeated, 1) + " %, " + std::to_string(r.parts.size()) + " parts, seed " +
+                 std::to_string(flags->seed);
+    eval::DrawCoverage(plan, r.floor, *r.true_cleaned, r.true_path, draw).SavePng(dir + "coverage.png");
+    draw.title = plan.name + ": the robot's occupancy map and estimated path (belief coverage " +
+                 Fixed(100 * r.belief.coverage, 1) + " %)";
+    eval::DrawBelief(plan, r.belief_grid, r.estimated_path, r.true_path, draw).SavePng(dir + "belief.png");
+    eval::WriteCoverageCountMap(*r.true_cleaned, dir + "coverage.yaml");
+    occupancy::WriteRosOccupancyMap(r.belief_grid, dir + "occupancy.yaml");
+    io::WriteFileAtomic(dir + "occupancy.bt", r.occupancy_bt);
+    io::WriteFileAtomic(dir + "topomap.json", r.topomap_json);
+
+    double decision_sum = 0.0, decision_max = 0.0, ompl_sum = 0.0;
+    int failed_plans = 0;
+    for (const auto& d : r.decisions) {
+      decision_sum += d.wall_seconds;
+      decision_max = std::max(decision_max, d.wall_seconds);
+      ompl_sum += d.ompl_seconds;
+      failed_plans += d.plans_failed;
+    }
+    const double transit_share = r.path_length_m > 0 ? r.transit_length_m / r.path_length_m : 0.0;
+    nlohmann::json m = {
+        {"plan", plan.source},
+        {"seed", flags->seed},
+        {"homing", clean->homing},
+        {"localization", clean->localization},
+        {"dock", {c.dock.x, c.dock.y, c.dock.theta}},
+        {"dock_source", dock_source},
+        {"coverage", r.truth.coverage},
+        {"repeated", r.truth.repeated},
+        {"belief_coverage", r.belief.coverage},
+        {"belief_repeated", r.belief.repeated},
+        {"cleanable_m2", r.truth.cleanable_m2},
+        {"cleaned_m2", r.truth.cleaned_m2},
+        {"missed_m2", r.truth.missed_m2},
+        {"path_length_m", r.path_length_m},
+        {"transit_length_m", r.transit_length_m},
+        {"transit_share", transit_share},
+        {"sim_time_s", r.sim_time_s},
+        {"wall_time_s", r.wall_time_s},
+        {"parts", r.parts.size()},
+        {"nodes", r.nodes},
+        {"turns", r.turns},
+        {"turn_angle_rad", r.turn_angle_rad},
+        {"dock_error_m", r.dock_error_m},
+        {"returned_home", r.returned_home},
+        {"collisions", r.collisions},
+        {"planner_decisions", r.decisions.size()},
+        {"planner_decision_mean_s", r.decisions.empty() ? 0.0 : decision_sum / double(r.decisions.size())},
+        {"planner_decision_max_s", decision_max},
+        {"ompl_total_s", ompl_sum},
+        {"transit_plans_failed", failed_plans},
+    };
+    io::WriteFileAtomic(dir + "metrics.json", m.dump(2) + "\n");
+
+    std::ostringstream sum;
+    sum << plan.name << " (" << plan.source << "), seed " << flags->seed << ", homing " << clean->homing
+        << ", localization " << clean->localization << "\n";
+    sum << "dock (" << Fixed(c.dock.x, 3) << ", " << Fixed(c.dock.y, 3) << ", " << Fixed(c.dock.theta, 3) << ") from "
+        << dock_source << "\n";
+    sum << "coverage " << Fixed(100 * r.truth.coverage, 1) << " % of " << Fixed(r.truth.cleanable_m2, 2)
+        << " m^2 cleanable floor (missed " << Fixed(r.truth.missed_m2, 2) << " m^2), repeated "
+        << Fixed(100 * r.truth.repeated, 1) << " %; the robot believes " << Fixed(100 * r.belief.coverage, 1) << " %\n";
+    sum << r.parts.size() << " parts, " << r.nodes << " map nodes, path " << Fixed(r.path_length_m, 1)
+        << " m (transit " << Fixed(100 * transit_share, 1) << " %), " << r.turns << " turns, "
+        << Fixed(r.sim_time_s / 60.0, 1) << " min simulated in " << Fixed(r.wall_time_s, 1) << " s\n";
+    sum << (r.returned_home ? "back at the dock" : "did NOT reach the dock") << ", " << Fixed(r.dock_error_m, 3)
+        << " m from it; " << r.collisions << " collisions\n";
+    io::WriteFileAtomic(dir + "summary.txt", sum.str());
+    std::fputs(sum.str().c_str(), stdout);
+  });
+}
+
+}  // namespace meander::app

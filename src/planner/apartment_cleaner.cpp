@@ -1,0 +1,308 @@
+#include "meander/planner/apartment_cleaner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "meander/core/angles.hpp"
+#include "meander/planner/footprint_checker.hpp"
+#include "meander/planner/part_ranking.hpp"
+#include "meander/planner/transit_cost_map.hpp"
+
+namespace meander::planner {
+namespace {
+
+homing::HomingPrediction Predict(const Pose2& landmark, const Pose2& current) {
+  homing::HomingPrediction p;
+  p.home_angle = WrapAngle(std::atan2(landmark.y - current.y, landmark.x - current.x) - current.theta);
+  p.compass = WrapAngle(landmark.theta - current.theta);
+  return p;
+}
+
+double Seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+const char* ToString(CleanerMode m) {
+  switch (m) {
+    case CleanerMode::kPart: return "part";
+    case CleanerMode::kTransit: return "transit";
+    case CleanerMode::kReturn: return "return";
+    case CleanerMode::kDone: return "done";
+  }
+  return "?";
+}
+
+ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control::RobotInterface& robot,
+                                   localization::ParticleFilter& filter, topomap::TopoMetricMap& map,
+                                   topomap::LandmarkSelector& landmarks, homing::HomingMethod& homing,
+                                   uint64_t seed)
+    : config_(config), robot_(robot), filter_(filter), map_(map), landmarks_(landmarks), homing_(homing),
+      rng_(Rng::ForPurpose(seed, "planner")), occupancy_(config.occupancy) {
+  config_.part.max_snapshots = config.cleaner.lane_snapshots;
+  config_.part.max_lanes = config.cleaner.part_lanes;
+  config_.candidates.lane_distance = config_.part.lane_distance;
+  dock_ = filter_.Estimate();
+  occupancy::GridGeometry g;
+  const double e = config.cleaner.belief_extent, res = config.cleaner.belief_resolution;
+  g.resolution = res;
+  g.origin_x = std::floor((dock_.x - e) / res) * res;
+  g.origin_y = std::floor((dock_.y - e) / res) * res;
+  g.width = g.height = int(std::ceil(2 * e / res));
+  cleaned_ = std::make_unique<occupancy::PortCoverage>(g, config.cleaner.port_width);
+}
+
+ApartmentCleaner::~ApartmentCleaner() = default;
+
+bool ApartmentCleaner::OutOfTime() const { return robot_.Now() >= config_.cleaner.max_sim_time; }
+
+void ApartmentCleaner::NoteEstimate() {
+  const Pose2 est = filter_.Estimate();
+  estimated_path_.push_back(est);
+  cleaned_->AddPose(est);
+  if (estimated_path_.size() == 1 || est.DistanceTo(last_mark_) >= config_.cleaner.scan_spacing) {
+    // The body was here and felt no bump: its disk is free space (at the estimate).
+    occupancy_.MarkTraversed(est.position(), config_.robot.radius());
+    last_mark_ = est;
+  }
+}
+
+void ApartmentCleaner::AbsorbNewNodes() {
+  // §10.1: the obstacle map holds the range readings relative to each map node.
+  for (; absorbed_nodes_ < map_.size(); ++absorbed_nodes_) {
+    const topomap::MapNode& n = map_.node(absorbed_nodes_);
+    occupancy_.InsertScan(n.estimate, n.ranges);
+  }
+}
+
+void ApartmentCleaner::Cycle(const std::function<void(const CleanerStatus&)>& on_cycle) {
+  NoteEstimate();
+  AbsorbNewNodes();
+  status_.time = robot_.Now();
+  status_.belief_cleaned_m2 = cleaned_->CleanedArea();
+  if (on_cycle) on_cycle(status_);
+}
+
+occupancy::OccupancyGrid2D ApartmentCleaner::BeliefGrid() const {
+  occupancy::ProjectionOptions po;
+  po.resolution = config_.cleaner.belief_resolution;
+  po.z_min = 0.0;
+  po.z_max = config_.robot.height;
+  occupancy::OccupancyGrid2D grid = occupancy::FillUnknownPinholes(occupancy_.Project(po));
+  // The dock is free by definition (the robot started there); later scans at drifted estimates
+  // must not wall it in, or the robot could never plan its way home.
+  const auto& g = grid.geometry;
+  const double rad = config_.robot.radius() + g.resolution;
+  for (int r = 0; r < g.height; ++r)
+    for (int c = 0; c < g.width; ++c)
+      if ((g.CellCenter(c, r) - dock_.position()).norm() <= rad) grid.cells[g.Index(c, r)] = occupancy::CellState::kFree;
+  return grid;
+}
+
+std::vector<PlannerPart> ApartmentCleaner::PlannerParts() const {
+  std::vector<PlannerPart> parts;
+  for (const topomap::LaneKey& key : map_.Lanes()) {
+    if (parts.empty() || parts.back().part_id != key.part_id) parts.push_back({key.part_id, {}});
+    PlannerLane lane;
+    lane.lane_id = key.lane_id;
+    for (int id : map_.LaneNodes(key)) lane.nodes.push_back({id, map_.node(id).estimate.position()});
+    parts.back().lanes.push_back(std::move(lane));
+  }
+  return parts;
+}
+
+bool ApartmentCleaner::Dropped(const PartCandidate& c) const {
+  for (const Pose2& d : dropped_)
+    if (d.DistanceTo(c.start) < config_.cleaner.drop_radius && std::abs(AngleDiff(d.theta, c.start.theta)) < 0.3)
+      return true;
+  return false;
+}
+
+bool ApartmentCleaner::RunPart(const meander::PartSpec& spec, const std::function<void(const CleanerStatus&)>& on_cycle,
+                               PartRecord record, int max_lanes) {
+  status_.mode = CleanerMode::kPart;
+  status_.part = spec.part_id;
+  const double before = cleaned_->CleanedArea();
+  meander::MeanderPartOptions part_options = config_.part;
+  if (max_lanes > 0) part_options.max_lanes = std::min(part_options.max_lanes, max_lanes);
+  meander::MeanderPart part(part_options, config_.controller, config_.robot, spec, robot_, filter_, map_,
+                            landmarks_, homing_);
+  while (part.Step()) {
+    Cycle(on_cycle);
+    if (OutOfTime()) break;
+  }
+  Cycle(on_cycle);
+  record.part_id = spec.part_id;
+  record.end = meander::PartEndName(part.end_reason());
+  bumped_ = part.end_reason() == meander::PartEnd::kBlocked || part.progress().bumps > 0;
+  record.lanes = int(part.lanes().size());
+  record.nodes = part.progress().nodes;
+  record.belief_gain_m2 = cleaned_->CleanedArea() - before;
+  parts_.push_back(record);
+  ++status_.parts_done;
+  return record.belief_gain_m2 >= config_.cleaner.min_part_gain;
+}
+
+bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::optional<double> heading,
+                              const std::function<void(const CleanerStatus&)>& on_cycle) {
+  PathFollower follower(config_.follower, path, heading, config_.robot.half_axle);
+  double since_scan = 0.0, since_correction = 0.0;
+  // A generous cycle limit: the path at speed, three times over, plus turns.
+  const int limit = int(3.0 * PathLength(path) / (config_.follower.speed * robot_.CycleTime())) + 2000;
+  for (int cycle = 0; !follower.done(); ++cycle) {
+    if (OutOfTime() || cycle > limit) return false;
+    const WheelOdometry odo = robot_.Step(follower.Step(filter_.Estimate()));
+    filter_.Predict(odo, filter_.options().k_odo);
+    const double moved = 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));
+    transit_length_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+    since_scan += moved;
+    since_correction += moved;
+    if (robot_.Bumped()) {
+      ++transit_bumps_;
+      bumped_ = true;
+      occupancy_.InsertScan(filter_.Estimate(), robot_.ReadRanges());
+      Cycle(on_cycle);
+      return false;
+    }
+    if (since_scan >= config_.cleaner.scan_spacing) {
+      since_scan = 0.0;
+      occupancy_.InsertScan(filter_.Estimate(), robot_.ReadRanges());
+    }
+    if (config_.cleaner.corrections && since_correction >= config_.cleaner.transit_correction_distance) {
+      since_correction = 0.0;
+      const Pose2 est = filter_.Estimate();
+      const std::vector<int> ids =
+          map_.NodesAround(est.position(), config_.cleaner.transit_landmark_radius, config_.cleaner.transit_landmark_sectors);
+      if (!ids.empty()) {
+        const homing::View view = robot_.CaptureView();
+        std::vector<localization::LandmarkMeasurement> ms;
+        for (int id : ids) {
+          const topomap::MapNode& lm = map_.node(id);
+          ms.push_back({homing_.Home(lm.view, view, Predict(lm.estimate, est)), &lm.cloud,
+                        localization::HomingCue::kBoth});
+        }
+        filter_.CorrectHoming(ms, filter_.step());
+      }
+    }
+    Cycle(on_cycle);
+  }
+  return true;
+}
+
+void ApartmentCleaner::BackOff(const std::function<void(const CleanerStatus&)>& on_cycle) {
+  const double v = config_.follower.speed;
+  const int n = int(std::ceil(config_.cleaner.backoff / (v * robot_.CycleTime())));
+  for (int i = 0; i < n; ++i) {
+    const WheelOdometry odo = robot_.Step({-v, -v});
+    filter_.Predict(odo, filter_.options().k_odo);
+    transit_length_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+    Cycle(on_cycle);
+    if (robot_.Bumped()) break;
+  }
+  bumped_ = false;
+}
+
+void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_cycle) {
+  Cycle(on_cycle);
+  // Part 0 from the dock along its wall (§4.1, §3.4).
+  meander::PartSpec first;
+  first.part_id = 0;
+  first.lane_angle = dock_.theta;
+  first.guide = meander::FirstLaneGuide::kWall;
+  RunPart(first, on_cycle, PartRecord{}, 0);
+
+  const TransitPlanner transit(config_.transit);
+  const PartCandidateGenerator generator(config_.candidates);
+  const AreaVsTransitObjective objective(config_.objective);
+  int next_id = 1;
+  while (next_id < config_.cleaner.max_parts && !OutOfTime()) {
+    if (bumped_) BackOff(on_cycle);
+    const auto t0 = std::chrono::steady_clock::now();
+    DecisionRecord decision;
+    const occupancy::OccupancyGrid2D grid = BeliefGrid();
+    const FootprintChecker checker(grid, config_.robot.radius());
+    PlanningView view;
+    view.belief = &grid;
+    view.checker = &checker;
+    view.cleaned = cleaned_.get();
+    view.parts = PlannerParts();
+    std::vector<PartCandidate> cands = generator.Generate(view);
+    std::erase_if(cands, [this](const PartCandidate& c) { return Dropped(c); });
+    decision.candidates = int(cands.size());
+
+    const Pose2 est = filter_.Estimate();
+    const TransitCostMap costs(checker, est.position(), config_.transit.margin, config_.transit.end_search_radius);
+    const std::vector<RankedCandidate> ranked = RankCandidates(cands, costs, objective);
+    decision.ranked = int(ranked.size());
+    const RankedCandidate* chosen = nullptr;
+    TransitResult plan;
+    for (const RankedCandidate& r : ranked) {
+      const auto q0 = std::chrono::steady_clock::now();
+      plan = transit.Plan(checker, est.position(), r.candidate.start.position(), uint32_t(rng_.NextU64()));
+      decision.ompl_seconds += Seconds(q0);
+      if (plan.ok()) {
+        chosen = &r;
+        break;
+      }
+      ++decision.plans_failed;
+      dropped_.push_back(r.candidate.start);  // unreachable: dropped, not retried forever
+    }
+    decision.chosen = chosen != nullptr;
+
+    decision.wall_seconds = Seconds(t0);
+    decisions_.push_back(decision);
+    if (!chosen) break;
+
+    const PartCandidate cand = chosen->candidate;
+    status_.mode = CleanerMode::kTransit;
+    bool arrived = Follow(plan.path, cand.start.theta, on_cycle);
+    for (int replan = 0; !arrived && replan < config_.cleaner.max_replans && !OutOfTime(); ++replan) {
+      if (bumped_) BackOff(on_cycle);
+      const occupancy::OccupancyGrid2D g2 = BeliefGrid();
+      const FootprintChecker c2(g2, config_.robot.radius());
+      const TransitResult p2 =
+          transit.Plan(c2, filter_.Estimate().position(), cand.start.position(), uint32_t(rng_.NextU64()));
+      if (!p2.ok()) break;
+      arrived = Follow(p2.path, cand.start.theta, on_cycle);
+    }
+    if (!arrived) {
+      dropped_.push_back(cand.start);
+      continue;
+    }
+    meander::PartSpec spec;
+    spec.part_id = next_id++;
+    spec.lane_angle = cand.start.theta;
+    spec.next_side = cand.side > 0 ? meander::Side::kLeft : meander::Side::kRight;
+    spec.guide = meander::FirstLaneGuide::kMapNodes;
+    if (cand.border_lane_id) spec.border_lane = topomap::LaneKey{cand.parent_part, *cand.border_lane_id};
+    // The part the planner chose, not a different one: its lanes are never longer than the first
+    // lane along the border (§10.1), and it has at most a couple of lanes more than predicted, so
+    // that it does not run on over floor already cleaned (the part itself knows no cleaned map).
+    spec.max_lane_length = cand.first_lane_length + config_.part.node_distance;
+    const int max_lanes = int(cand.predicted_lanes.size()) + config_.cleaner.extra_lanes;
+    PartRecord rec;
+    rec.parent = cand.parent_part;
+    rec.border = ToString(cand.border);
+    rec.predicted_gain_m2 = cand.gain_m2;
+    if (!RunPart(spec, on_cycle, rec, max_lanes)) dropped_.push_back(cand.start);
+  }
+
+  // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
+  status_.mode = CleanerMode::kReturn;
+  for (int attempt = 0; attempt <= config_.cleaner.max_replans && !returned_home_; ++attempt) {
+    if (bumped_) BackOff(on_cycle);
+    const occupancy::OccupancyGrid2D grid = BeliefGrid();
+    const FootprintChecker checker(grid, config_.robot.radius());
+    const TransitResult plan = transit.Plan(checker, filter_.Estimate().position(), dock_.position(),
+                                            uint32_t(rng_.NextU64()));
+
+    if (!plan.ok()) break;
+    returned_home_ = Follow(plan.path, dock_.theta, on_cycle);
+  }
+  status_.mode = CleanerMode::kDone;
+  Cycle(on_cycle);
+}
+
+}  // namespace meander::planner
