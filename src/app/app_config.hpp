@@ -6,45 +6,58 @@
 #include <vector>
 
 #include "meander/core/options.hpp"
-#include "meander/control/lane_controller.hpp"
 #include "meander/core/robot_geometry.hpp"
+#include "meander/control/lane_controller.hpp"
+#include "meander/homing/min_warp_options.hpp"
 #include "meander/localization/particle_filter_options.hpp"
 #include "meander/meander/meander_part_options.hpp"
+#include "meander/planner/apartment_cleaner.hpp"
 #include "meander/sim/noise_model_homing.hpp"
 #include "meander/sim/simulated_robot.hpp"
 #include "meander/topomap/landmark_selector.hpp"
 #include "meander/world/panoramic_renderer.hpp"
 #include "meander/world/range_sensor.hpp"
-#include "meander/homing/min_warp_options.hpp"
 
 namespace meander::app {
 
 struct AppConfig {
   // Add a module's options here and in Sections() below.
   RobotGeometry robot;
+  homing::MinWarpOptions minwarp;
   world::RendererOptions renderer;
   world::RangeSensorOptions range;
-  homing::MinWarpOptions minwarp;
   sim::SimulatedRobotOptions sim;               // wheel noise, cycle (§5.2)
   sim::NoiseModelHomingOptions homing_noise;    // §5.4
   localization::ParticleFilterOptions filter;   // §3
   topomap::LandmarkSelectorOptions landmarks;   // §8.2
   control::LaneControllerOptions control;       // §4.2
   meander::MeanderPartOptions part;             // §4.1, §8.2
+  occupancy::OccupancyMapOptions occupancy;     // range-sensor octree (§10.1)
+  planner::TransitPlannerOptions transit;       // OMPL transit paths (§10.1)
+  planner::PartCandidateOptions candidates;     // next-part candidates (§10.1)
+  planner::AreaVsTransitOptions objective;      // their scoring
+  planner::PathFollowerOptions follower;        // transit path following
+  planner::ApartmentCleanerOptions cleaner;     // the whole-apartment run
 
   // The sections in a fixed order: the order of `meander config --dump`.
   std::vector<OptionSection> Sections() {
     std::vector<OptionSection> s;
     s.push_back(MakeOptionSection("robot", robot));
+    s.push_back(MakeOptionSection("minwarp", minwarp));
     s.push_back(MakeOptionSection("renderer", renderer));
     s.push_back(MakeOptionSection("range", range));
-    s.push_back(MakeOptionSection("minwarp", minwarp));
     s.push_back(MakeOptionSection("sim", sim));
     s.push_back(MakeOptionSection("homing_noise", homing_noise));
     s.push_back(MakeOptionSection("filter", filter));
     s.push_back(MakeOptionSection("landmarks", landmarks));
     s.push_back(MakeOptionSection("control", control));
     s.push_back(MakeOptionSection("part", part));
+    s.push_back(MakeOptionSection("occupancy", occupancy));
+    s.push_back(MakeOptionSection("transit", transit));
+    s.push_back(MakeOptionSection("candidates", candidates));
+    s.push_back(MakeOptionSection("objective", objective));
+    s.push_back(MakeOptionSection("follower", follower));
+    s.push_back(MakeOptionSection("cleaner", cleaner));
     return s;
   }
 };

@@ -12,5 +12,6 @@ void RegisterHomeCommand(CLI::App& app);
 void RegisterShowCommand(CLI::App& app);
 void RegisterConvertCommand(CLI::App& app);
 void RegisterRenderCommand(CLI::App& app);
+void RegisterCleanCommand(CLI::App& app);
 
 }  // namespace meander::app

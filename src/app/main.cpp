@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   meander::app::RegisterShowCommand(app);
   meander::app::RegisterConvertCommand(app);
   meander::app::RegisterRenderCommand(app);
+  meander::app::RegisterCleanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
