@@ -89,7 +89,8 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   for (size_t i = 1; i < path.size(); ++i) {
     const double dth = std::abs(AngleDiff(path[i].theta, path[i - 1].theta));
     r.turn_angle_rad += dth;
-    const bool on_spot = path[i].DistanceTo(path[i - 1]) < 1e-3 && dth > 1e-4;
+    // A lane cycle moves 0.01 m; a turn on the spot moves only by the wheel noise.
+    const bool on_spot = path[i].DistanceTo(path[i - 1]) < 0.004 && dth > 1e-3;
     if (on_spot) {
       run += dth;
     } else {
