@@ -52,6 +52,10 @@ struct BorderGroup {
   // point of it must stay near some node.
   bool frontier = false;
   double offset = 0.0, t_lo = 0.0, t_hi = 0.0;
+  // Doorway groups: a first lane that starts at the seed and runs straight away from the nodes
+  // (through a door into unvisited space), in direction `forward` along the line.
+  bool doorway = false;
+  int forward = +1;
 };
 
 }  // namespace
@@ -173,6 +177,18 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
             // The stretch is the run through p; the border nodes are those near the line.
             grp.nodes.push_back(n);
             groups.push_back(grp);
+            // And the lane straight on from p, away from the nodes (a door, a corridor), lanes
+            // stepping to either side.
+            for (int sgn : {-1, +1}) {
+              if (!o.doorway_candidates) break;
+              BorderGroup door{BorderKind::kNodeFrontier, double(sgn) * Left(ow), {n}, std::nullopt, axis_parts[k]->part_id};
+              door.frontier = door.doorway = true;
+              door.forward = -sgn;  // Left(outward) = -sgn * ow
+              door.offset = p.dot(door.outward);
+              const double t0 = p.dot(Left(door.outward));
+              door.t_lo = door.t_hi = t0;
+              groups.push_back(door);
+            }
           }
     }
   }
@@ -202,7 +218,15 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
       t_lo -= std::max(o.border_tolerance, o.first_lane_overrun);
       t_hi += std::max(o.border_tolerance, o.first_lane_overrun);
       auto at = [&](double off, double t) -> Eigen::Vector2d { return off * ow + t * d; };
-      if (grp.frontier) {
+      if (grp.doorway) {
+        c = grp.offset;
+        const double t0 = grp.t_lo;
+        auto good = [&](double t) { return checker.IsValidExact(at(c, t), o.lane_margin); };
+        double t1 = t0;
+        while (std::abs(t1 - t0) < o.max_doorway_lane && good(t1 + grp.forward * step)) t1 += grp.forward * step;
+        t_lo = std::min(t0, t1);
+        t_hi = std::max(t0, t1);
+      } else if (grp.frontier) {
         // The run through the seed point: walk both ways while the body fits and nodes are near.
         c = grp.offset;
         const double t0 = 0.5 * (grp.t_lo + grp.t_hi);
@@ -221,6 +245,7 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
         const double run_a = t_lo + run_begin * step, run_b = t_lo + (i - 1) * step;
         run_begin = -1;
         for (int dir : {+1, -1}) {
+          if (grp.doorway && dir != grp.forward) continue;
           double ta = run_a, tb = run_b;
           if (!grp.frontier) {
             // Driven +d the start is ta: not before the nodes' reach, the end not past the overrun.
@@ -244,7 +269,9 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
           cand.first_lane_length = tb - ta;
           cand.side = Left(heading).dot(ow) > 0 ? +1 : -1;
           std::vector<std::pair<double, int>> border;
-          if (grp.frontier) {
+          if (grp.doorway) {
+            border.push_back({0.0, grp.nodes.front().id});
+          } else if (grp.frontier) {
             // Every node within reach of the first lane serves as its "previous lane".
             for (const auto& bn : all_nodes) {
               const double t = bn.position.dot(d), off = bn.position.dot(ow);

@@ -188,7 +188,11 @@ TEST(PartRanking, NearerOfEqualCandidatesWinsAndSmallGainsAreDropped) {
   // The robot stands at the end of the part's last lane (x = 1.5, y = 2.25).
   const TransitCostMap costs(*s.checker, {1.5, 2.25}, 0.04);
   const auto ranked = RankCandidates(cands, costs, AreaVsTransitObjective());
-  ASSERT_EQ(ranked.size(), cands.size());
+  ASSERT_FALSE(ranked.empty());
+  size_t worthwhile = 0;
+  for (const auto& c : cands) worthwhile += c.gain_m2 >= 0.3;  // all reachable in this open room
+  EXPECT_EQ(ranked.size(), worthwhile);
+  for (const auto& r : ranked) EXPECT_GE(r.candidate.gain_m2, 0.3) << r.candidate;
   for (size_t i = 1; i < ranked.size(); ++i) EXPECT_GE(ranked[i - 1].score, ranked[i].score);
   for (const auto& r : ranked) {
     EXPECT_NEAR(r.score, r.candidate.gain_m2 - 0.3 * r.transit_estimate, 1e-9);

@@ -1,0 +1,59 @@
+#include "meander/eval/coverage_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "meander/core/angles.hpp"
+#include "meander/world/floor_plan_builder.hpp"
+
+namespace meander::eval {
+namespace {
+
+// Two 3 m x 2.5 m rooms side by side, a wall between them with a 0.8 m door; the dock in the
+// left room beside its left wall. The robot knows nothing of the second room.
+world::FloorPlan TwoRooms() {
+  world::FloorPlan plan = world::MakeRectangleRoom(6.1, 2.5, 2.5, 0.02);
+  world::SetCellsInRect(plan, {3.0, 0.0}, {3.1, 2.5}, world::CellClass::kOccupied);
+  world::SetCellsInRect(plan, {3.0, 0.85}, {3.1, 1.65}, world::CellClass::kFree);
+  world::RebuildSpans(plan);
+  return plan;
+}
+
+// KNOWN FAILURE (issue 5, left open): the first part cleans the left room (9 lanes), then the
+// candidates through the door (doorway candidates from the last lane's nodes) are found but not
+// ranked (not worthwhile or unreachable on the belief map), so the run ends after one part.
+// Enable when fixed; it runs in about 0.1 s.
+TEST(RunCleaning, DISABLED_TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
+  const world::FloorPlan plan = TwoRooms();
+  CleaningRunConfig c;
+  c.dock = Pose2(0.25, 0.3, kPi / 2);
+  // Perfect odometry, so that the test is about the planner (fast and seed-independent).
+  c.sim.noise.eta_left = c.sim.noise.eta_right = c.sim.noise.epsilon = 0.0;
+  c.filter.k_odo = c.filter.k_odo_first_lane = 0.0;
+  c.cleaner.part.corrections = false;
+  c.cleaner.cleaner.corrections = false;
+  c.cleaner.cleaner.max_sim_time = 3 * 3600.0;
+  const CleaningRunResult r =
+      RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  // The right room's cleanable floor is entered and mostly cleaned.
+  size_t right = 0, right_cleaned = 0;
+  const auto& g = r.floor.geometry;
+  for (size_t i = 0; i < g.size(); ++i) {
+    if (!r.floor.cleanable[i] || g.CellCenter(i).x() < 3.2) continue;
+    ++right;
+    right_cleaned += r.true_cleaned->passes()[i] > 0;
+  }
+  ASSERT_GT(right, 0u);
+  for (const auto& d : r.decisions)
+    std::printf("decision: %d candidates, %d ranked, %d failed\n", d.candidates, d.ranked, d.plans_failed);
+  for (const auto& p : r.parts) std::printf("part %d: %s, %d lanes, %d nodes\n", p.part_id, p.end.c_str(), p.lanes, p.nodes);
+  EXPECT_GT(double(right_cleaned) / double(right), 0.5) << "coverage " << r.truth.coverage;
+  EXPECT_LE(r.truth.coverage, 1.0);
+  EXPECT_GE(r.parts.size(), 2u);
+  EXPECT_TRUE(r.returned_home);
+  EXPECT_LT(r.dock_error_m, 0.3);
+}
+
+}  // namespace
+}  // namespace meander::eval
