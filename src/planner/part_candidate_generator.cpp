@@ -221,7 +221,11 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
       if (grp.doorway) {
         c = grp.offset;
         const double t0 = grp.t_lo;
-        auto good = [&](double t) { return checker.IsValidExact(at(c, t), o.lane_margin); };
+        // Known free for the first lane distance (the transit's goal and the part's start), then
+        // anything not seen occupied: beyond a door the robot has seen only a beam's length.
+        auto good = [&](double t) {
+          return std::abs(t - t0) <= o.lane_distance ? checker.IsValidExact(at(c, t), o.lane_margin) : may_drive(at(c, t));
+        };
         double t1 = t0;
         while (std::abs(t1 - t0) < o.max_doorway_lane && good(t1 + grp.forward * step)) t1 += grp.forward * step;
         t_lo = std::min(t0, t1);

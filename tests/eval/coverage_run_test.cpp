@@ -20,11 +20,9 @@ world::FloorPlan TwoRooms() {
   return plan;
 }
 
-// KNOWN FAILURE (issue 5, left open): the first part cleans the left room (9 lanes), then the
-// candidates through the door (doorway candidates from the last lane's nodes) are found but not
-// ranked (not worthwhile or unreachable on the belief map), so the run ends after one part.
-// Enable when fixed; it runs in about 0.1 s.
-TEST(RunCleaning, DISABLED_TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
+// The first part cleans the left room; only a doorway candidate (a first lane straight on from
+// the last lane's nodes, through the door) can reach the right room.
+TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
   const world::FloorPlan plan = TwoRooms();
   CleaningRunConfig c;
   c.dock = Pose2(0.25, 0.3, kPi / 2);
@@ -34,6 +32,7 @@ TEST(RunCleaning, DISABLED_TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) 
   c.cleaner.part.corrections = false;
   c.cleaner.cleaner.corrections = false;
   c.cleaner.cleaner.max_sim_time = 3 * 3600.0;
+  c.cleaner.candidates.doorway_candidates = true;
   const CleaningRunResult r =
       RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
   // The right room's cleanable floor is entered and mostly cleaned.
@@ -45,9 +44,7 @@ TEST(RunCleaning, DISABLED_TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) 
     right_cleaned += r.true_cleaned->passes()[i] > 0;
   }
   ASSERT_GT(right, 0u);
-  for (const auto& d : r.decisions)
-    std::printf("decision: %d candidates, %d ranked, %d failed\n", d.candidates, d.ranked, d.plans_failed);
-  for (const auto& p : r.parts) std::printf("part %d: %s, %d lanes, %d nodes\n", p.part_id, p.end.c_str(), p.lanes, p.nodes);
+
   EXPECT_GT(double(right_cleaned) / double(right), 0.5) << "coverage " << r.truth.coverage;
   EXPECT_LE(r.truth.coverage, 1.0);
   EXPECT_GE(r.parts.size(), 2u);

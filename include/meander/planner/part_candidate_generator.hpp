@@ -36,9 +36,10 @@ struct PartCandidateOptions {
   int max_predicted_lanes = 40;   // lanes predicted per candidate
   double unknown_weight = 0.5;    // gain weight of uncleaned cells no beam has seen yet
   bool frontier_candidates = true;  // also lines a lane distance from single nodes (irregular parts)
-  // Experimental, off: first lanes straight away from a node (through doors). In the two-room
-  // test they are generated but not chosen yet, and in the lab room they cost the return home.
-  bool doorway_candidates = false;
+  // First lanes straight away from a node (through doors, into corridors): known free for the
+  // first lane distance, then anything not seen occupied. Without them a room seen only through a
+  // door is never entered.
+  bool doorway_candidates = true;
   double max_doorway_lane = 3.0;  // [m] longest first lane of a part started straight away from a node (doors)
 
   template <class V>
@@ -53,7 +54,7 @@ struct PartCandidateOptions {
     v("max_predicted_lanes", max_predicted_lanes, 1, 1000, "lanes predicted per candidate (40)");
     v("unknown_weight", unknown_weight, 0.0, 1.0, "gain weight of unseen uncleaned cells (0.5)");
     v("frontier_candidates", frontier_candidates, "also propose first lanes a lane distance from single nodes");
-    v("doorway_candidates", doorway_candidates, "experimental: first lanes straight away from a node, e.g. through doors (off)");
+    v("doorway_candidates", doorway_candidates, "also first lanes straight away from a node, e.g. through doors (on)");
     v("max_doorway_lane", max_doorway_lane, 0.3, 50.0, "longest first lane started straight away from a node, e.g. through a door [m] (3)");
   }
 };
