@@ -195,8 +195,8 @@ void RegisterCleanCommand(CLI::App& app) {
     sum << r.parts.size() << " parts, " << r.nodes << " map nodes, path " << Fixed(r.path_length_m, 1)
         << " m (transit " << Fixed(100 * transit_share, 1) << " %), " << r.turns << " turns, "
         << Fixed(r.sim_time_s / 60.0, 1) << " min simulated in " << Fixed(r.wall_time_s, 1) << " s\n";
-    sum << (r.returned_home ? "back at the dock" : "did NOT reach the dock") << ", " << Fixed(r.dock_error_m, 3)
-        << " m from it; " << r.collisions << " collisions\n";
+    sum << (r.returned_home ? "returned to the dock by its own estimate" : "did NOT manage to return to the dock")
+        << "; truly " << Fixed(r.dock_error_m, 3) << " m from it; " << r.collisions << " collisions\n";
     io::WriteFileAtomic(dir + "summary.txt", sum.str());
     std::fputs(sum.str().c_str(), stdout);
   });
