@@ -63,6 +63,7 @@ void RunPart(const PartFlags& f) {
   const std::optional<Pose2> start = f.start.empty() ? std::nullopt : std::optional<Pose2>(ParseStart(f.start));
   eval::PartExperimentConfig experiment = MakePartExperimentConfig(config, plan, start);
   experiment.keep_clouds = f.clouds;
+  experiment.keep_spread = true;  // cloud_area.csv/png of the first run (Fig. 15)
   const eval::HomingFactory homing = MakeHomingFactory(f.homing, config);
   const std::unique_ptr<world::PanoramicRenderer> renderer = MakeRendererFor(f.homing, config, plan);
   io::EnsureDirectory(f.common.out);
@@ -101,6 +102,10 @@ void RunPart(const PartFlags& f) {
                 f.odometry_only ? "odometry only" : config.landmarks.regime.c_str(), config.filter.k_odo, f.runs);
   pic.title = title;
   DrawPartRuns(plan, runs, pic).SavePng(f.common.out + "/part.png");
+  // Fig. 15: the first run's particle-cloud spread over time.
+  io::WriteFileAtomic(f.common.out + "/cloud_area.csv", CloudSpreadCsv(runs.front()));
+  DrawCloudSpread(runs.front(), std::string(title) + ", seed " + std::to_string(runs.front().seed))
+      .SavePng(f.common.out + "/cloud_area.png");
 
   const nlohmann::json& m = j["measures"];
   std::printf("%d runs: posdiff %.4f  lanedev %.4f  fitdev %.4f  fitangdev %.4f  angdiff %.4f  (means)\n", f.runs,
@@ -109,7 +114,7 @@ void RunPart(const PartFlags& f) {
               m["fitdev"]["mean"].is_null() ? 0.0 : m["fitdev"]["mean"].get<double>(),
               m["fitangdev"]["mean"].is_null() ? 0.0 : m["fitangdev"]["mean"].get<double>(),
               m["angdiff"]["mean"].is_null() ? 0.0 : m["angdiff"]["mean"].get<double>());
-  std::printf("wrote %s/metrics.json, metrics.csv, part.png\n", f.common.out.c_str());
+  std::printf("wrote %s/metrics.json, metrics.csv, part.png, cloud_area.csv, cloud_area.png\n", f.common.out.c_str());
 }
 
 }  // namespace
@@ -121,7 +126,7 @@ void RegisterPartCommand(CLI::App& app) {
   AddPlanArgument(cmd, f->plan);
   AddConfigFlags(cmd, f->common);
   AddSeedFlag(cmd, f->common);
-  AddOutFlag(cmd, f->common, true, "Output folder: metrics.json, metrics.csv, part.png");
+  AddOutFlag(cmd, f->common, true, "Output folder: metrics.json, metrics.csv, part.png, cloud_area.csv/png (Fig. 15, first run)");
   cmd->add_option("--runs", f->runs, "Runs with seeds seed, seed+1, ... [1, 10000]")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));

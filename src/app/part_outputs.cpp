@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "meander/core/error.hpp"
@@ -180,6 +181,99 @@ io::Canvas DrawPartRuns(const world::FloorPlan& plan, const std::vector<eval::Pa
   text("solid black: true path, dots: true node poses (run " + std::to_string(options.detailed_run) + ")", {0, 0, 0});
   text("dashed red: estimated path, crosses: node estimates", {214, 39, 40});
   if (n > 1) text("thin coloured: true paths of runs 1.." + std::to_string(n - 1), {31, 119, 180});
+  return canvas;
+}
+
+std::string CloudSpreadCsv(const eval::PartRunResult& run) {
+  std::ostringstream os;
+  os << "step,lane,node,var_x,var_y,cov_xy,sd_x,sd_y,signed_sqrt_cov_xy,area\n";
+  for (const eval::CloudSpread& s : run.spread) {
+    const double signed_cov = std::copysign(std::sqrt(std::abs(s.cov_xy)), s.cov_xy);
+    os << s.step << ',' << s.lane << ',' << (s.node ? 1 : 0) << ',' << Fmt(s.var_x) << ',' << Fmt(s.var_y) << ','
+       << Fmt(s.cov_xy) << ',' << Fmt(std::sqrt(s.var_x)) << ',' << Fmt(std::sqrt(s.var_y)) << ',' << Fmt(signed_cov)
+       << ',' << Fmt(s.area) << '\n';
+  }
+  return os.str();
+}
+
+namespace {
+
+// A round upper limit >= v (1, 2, 2.5, 5 times a power of ten).
+double RoundUp(double v) {
+  const double mag = std::pow(10.0, std::floor(std::log10(v > 0 ? v : 1.0)));
+  for (double f : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (f * mag >= v) return f * mag;
+  return 10.0 * mag;
+}
+
+// One linear panel of y(step) series; y range [ymin, ymax] rounded outward; lane changes grey.
+void DrawStepPanel(io::Canvas& canvas, int left, int top, int width, int height, const std::string& title,
+                   const eval::PartRunResult& run, const std::vector<PlotSeries>& series, bool symmetric_floor) {
+  const int H = canvas.height();
+  auto P = [&](double px, double py_down) { return Eigen::Vector2d(px, H - py_down); };
+  double ymax = 0.0, ymin = 0.0;
+  for (const auto& s : series)
+    for (double y : s.y)
+      if (std::isfinite(y)) ymax = std::max(ymax, y), ymin = std::min(ymin, y);
+  const double ytop = RoundUp(ymax);
+  const double ybot = symmetric_floor && ymin < 0.0 ? -RoundUp(-ymin) : 0.0;
+  const double xmax = std::max(1.0, static_cast<double>(run.spread.back().step));
+  auto X = [&](double x) { return left + x / xmax * width; };
+  auto Y = [&](double y) { return top + height - (y - ybot) / (ytop - ybot) * height; };
+  const io::Rgb black{0, 0, 0}, grey{215, 215, 215};
+  for (size_t i = 1; i < run.spread.size(); ++i)
+    if (run.spread[i].lane != run.spread[i - 1].lane)
+      canvas.Line(P(X(run.spread[i].step), top), P(X(run.spread[i].step), top + height), grey, 1);
+  const double ystep = RoundUp((ytop - ybot) / 5.0);
+  for (double y = std::ceil(ybot / ystep) * ystep; y <= ytop + 1e-9 * ystep; y += ystep) {
+    canvas.Line(P(left - 4, Y(y)), P(left, Y(y)), black, 1);
+    canvas.TextPx(left - 52, static_cast<int>(Y(y)) + 4, Fmt(y), black, 0.38, 1);
+  }
+  if (ybot < 0.0) canvas.Line(P(left, Y(0.0)), P(left + width, Y(0.0)), grey, 1);
+  const double xstep = RoundUp(xmax / 8.0);
+  for (double x = 0.0; x <= xmax + 1e-9; x += xstep) {
+    canvas.Line(P(X(x), top + height), P(X(x), top + height + 5), black, 1);
+    canvas.TextPx(static_cast<int>(X(x)) - 14, top + height + 20, Fmt(x), black, 0.38, 1);
+  }
+  canvas.Line(P(left, top), P(left, top + height), black, 1);
+  canvas.Line(P(left, top + height), P(left + width, top + height), black, 1);
+  canvas.Line(P(left + width, top), P(left + width, top + height), black, 1);
+  canvas.Line(P(left, top), P(left + width, top), black, 1);
+  canvas.TextPx(left, top - 10, title, black, 0.5, 1);
+  int legend_col = left + width - 420;
+  for (const auto& s : series) {
+    std::vector<Eigen::Vector2d> line;
+    for (size_t i = 0; i < s.x.size(); ++i)
+      if (std::isfinite(s.y[i])) line.push_back(P(X(s.x[i]), Y(s.y[i])));
+    canvas.Polyline(line, s.colour, 1);
+    canvas.Line(P(legend_col, top - 14), P(legend_col + 20, top - 14), s.colour, 2);
+    canvas.TextPx(legend_col + 24, top - 10, s.label, s.colour, 0.4, 1);
+    legend_col += 140;
+  }
+}
+
+}  // namespace
+
+io::Canvas DrawCloudSpread(const eval::PartRunResult& run, const std::string& title) {
+  if (run.spread.empty()) throw std::invalid_argument("DrawCloudSpread: the run has no cloud spread recorded");
+  const int width = 1200, height = 640, left = 70, panel_w = width - left - 30, panel_h = 220;
+  io::Canvas canvas(width, height);
+  PlotSeries sx{"sd x", {31, 119, 180}, {}, {}}, sy{"sd y", {214, 39, 40}, {}, {}},
+      sc{"sqrt|cov xy|, signed", {44, 160, 44}, {}, {}}, area{"ellipse area", {0, 0, 0}, {}, {}};
+  for (const eval::CloudSpread& s : run.spread) {
+    const double x = s.step;
+    for (PlotSeries* p : {&sx, &sy, &sc, &area}) p->x.push_back(x);
+    sx.y.push_back(1e3 * std::sqrt(s.var_x));
+    sy.y.push_back(1e3 * std::sqrt(s.var_y));
+    sc.y.push_back(1e3 * std::copysign(std::sqrt(std::abs(s.cov_xy)), s.cov_xy));
+    area.y.push_back(1e4 * s.area);
+  }
+  canvas.TextPx(8, 20, title, {0, 0, 0}, 0.5, 1);
+  DrawStepPanel(canvas, left, 60, panel_w, panel_h, "cloud (x, y) spread [mm] (Fig. 15)", run, {sx, sy, sc}, true);
+  DrawStepPanel(canvas, left, 60 + panel_h + 70, panel_w, panel_h, "1-sigma ellipse area pi*sqrt(det) [cm^2]", run,
+                {area}, false);
+  canvas.TextPx(left + panel_w / 2 - 120, height - 20, "prediction step (0.1 s); grey: start of each lane", {0, 0, 0},
+                0.45, 1);
   return canvas;
 }
 

@@ -53,6 +53,15 @@ struct PartPictureOptions {
 io::Canvas DrawPartRuns(const world::FloorPlan& plan, const std::vector<eval::PartRunResult>& runs,
                         const PartPictureOptions& options);
 
+// The particle cloud's spread over one run (Fig. 15): one CSV row per control cycle (step, lane,
+// node, var_x, var_y, cov_xy [m²], sd_x, sd_y, signed sqrt|cov_xy| [m], ellipse area [m²]).
+std::string CloudSpreadCsv(const eval::PartRunResult& run);
+// Two panels against the prediction step: top, sqrt(var x), sqrt(var y) and sqrt|cov xy| with
+// the sign of cov xy (the paper's Fig. 15) [mm]; bottom, the 1-sigma ellipse area pi*sqrt(det)
+// [cm²]. Grey vertical lines mark the start of each lane. Throws std::invalid_argument when the
+// run has no spread recorded (keep_spread off).
+io::Canvas DrawCloudSpread(const eval::PartRunResult& run, const std::string& title);
+
 // A line plot with a log x axis: one panel, several series. Used for the Fig. 11 sweep.
 struct PlotSeries {
   std::string label;

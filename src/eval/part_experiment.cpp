@@ -42,11 +42,30 @@ PartRunResult RunPartExperiment(const world::FloorPlan& plan, const PartExperime
   spec.lane_angle = config.start.theta;
   meander::MeanderPart part(config.part, config.controller, config.robot, spec, robot, filter, map, landmarks,
                             *homing);
-  while (part.Step())
-    if (on_cycle) on_cycle(part.progress());
+  PartRunResult r;
+  int last_nodes = 0;
+  for (bool more = true; more;) {
+    more = part.Step();
+    // Also after the last Step: it may still have moved the robot and stored a node.
+    if (config.keep_spread && (part.progress().cycles > (r.spread.empty() ? 0 : r.spread.back().step) ||
+                               part.progress().nodes != last_nodes)) {
+      const localization::ParticleCloud& cloud = filter.cloud();
+      const Eigen::Matrix2d cov = cloud.PositionCovariance();
+      CloudSpread s;
+      s.step = part.progress().cycles;
+      s.lane = part.progress().lane;
+      s.node = part.progress().nodes != last_nodes;
+      last_nodes = part.progress().nodes;
+      s.var_x = cov(0, 0);
+      s.var_y = cov(1, 1);
+      s.cov_xy = cov(0, 1);
+      s.area = cloud.EllipseArea();
+      r.spread.push_back(s);
+    }
+    if (more && on_cycle) on_cycle(part.progress());
+  }
 
   // --- evaluation: truth of every node's capture vs the robot's belief there ---
-  PartRunResult r;
   r.seed = seed;
   std::vector<Eigen::Vector2d> truth, estimate;
   std::vector<int> lane_ids;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "meander/world/floor_plan_builder.hpp"
@@ -107,6 +108,53 @@ TEST(PartExperiment, OdometryOnlyStillDrivesThePlannedMeanderInTheBelief) {
     EXPECT_NEAR(n.cloud.PositionCovariance().norm(), 0.0, 1e-12);
     EXPECT_NEAR(n.cloud.HeadingSpread(), 0.0, 1e-6);
   }
+}
+
+}  // namespace
+}  // namespace meander::eval
+
+namespace meander::eval {
+namespace {
+
+TEST(PartExperiment, CloudSpreadIsRecordedEveryCycleAndShrinksOverALane) {
+  // Fig. 15 (§8.3): the cloud grows in the lane switch (compass-only corrections) and is
+  // confined again by the homing corrections along the lane.
+  const world::FloorPlan plan = world::MakeRectangleRoom(2.55, 4.55, 8.0, 0.02);
+  PartExperimentConfig c;
+  c.start = {0.3, 0.3, 0.0};
+  c.part.max_lanes = 3;
+  const PartRunResult off = RunPartExperiment(plan, c, 5, NoiseModelHomingFactory({}), nullptr);
+  EXPECT_TRUE(off.spread.empty());  // off by default (sweeps)
+  c.keep_spread = true;
+  const PartRunResult r = RunPartExperiment(plan, c, 5, NoiseModelHomingFactory({}), nullptr);
+  ASSERT_FALSE(r.spread.empty());
+  // One entry per cycle, and every stored node flagged in the cycle that stored it.
+  EXPECT_EQ(r.spread.back().step, r.cycles);
+  EXPECT_LE(r.spread.size(), static_cast<size_t>(r.cycles) + 1);
+  size_t nodes = 0;
+  for (size_t i = 0; i < r.spread.size(); ++i) {
+    const CloudSpread& s = r.spread[i];
+    if (i > 0) {
+      EXPECT_GE(s.step, r.spread[i - 1].step);
+    }
+    EXPECT_GE(s.var_x, 0.0);
+    EXPECT_GE(s.var_y, 0.0);
+    EXPECT_NEAR(s.area, M_PI * std::sqrt(std::max(0.0, s.var_x * s.var_y - s.cov_xy * s.cov_xy)), 1e-12);
+    nodes += s.node;
+  }
+  EXPECT_EQ(nodes, r.nodes.size());
+  // Lane 2 starts right after a switch: its cloud then is at least twice as large as its
+  // smallest along the lane.
+  double first = -1.0, smallest = 1e9;
+  for (const CloudSpread& s : r.spread) {
+    if (s.lane != 2) continue;
+    if (first < 0.0) first = s.area;
+    smallest = std::min(smallest, s.area);
+  }
+  ASSERT_GT(first, 0.0);
+  EXPECT_LT(smallest, 0.5 * first);
+  // And the cloud stays confined (§8.3): a few centimetres, not decimetres.
+  for (const CloudSpread& s : r.spread) EXPECT_LT(std::sqrt(std::max(s.var_x, s.var_y)), 0.1);
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ struct PartExperimentConfig {
   meander::PartSpec spec;  // lane_angle is taken from `start`
   Pose2 start;             // the dock: true start pose, known to the robot (§3.1)
   bool keep_clouds = true; // keep the node clouds in the result (pictures); off for sweeps
+  bool keep_spread = false; // record the cloud's spread after every cycle (Fig. 15); off for sweeps
 };
 
 // Makes the homing method of one run. The capture log is the run's world-side truth (the noise
@@ -60,12 +61,24 @@ struct NodeRecord {
   localization::ParticleCloud cloud;  // empty unless keep_clouds
 };
 
+// The particle cloud's position spread after one control cycle (= one prediction step), as in
+// the paper's Fig. 15: the (x, y) covariance of all particles (§8.3), and the area of its
+// 1-sigma ellipse, pi * sqrt(det).
+struct CloudSpread {
+  int step = 0;       // control cycle (prediction step), from 1
+  int lane = 0;       // the part's current lane index
+  bool node = false;  // a map node was stored in this cycle
+  double var_x = 0.0, var_y = 0.0, cov_xy = 0.0;  // [m²]
+  double area = 0.0;  // [m²]
+};
+
 struct PartRunResult {
   uint64_t seed = 0;
   LaneMeasures measures;
   std::vector<NodeRecord> nodes;
   std::vector<Pose2> true_path;       // every cycle
   std::vector<Pose2> estimated_path;  // every cycle
+  std::vector<CloudSpread> spread;    // every cycle, when keep_spread
   int lanes = 0;
   int cycles = 0;
   int collisions = 0;
