@@ -101,7 +101,9 @@ void RunPart(const PartFlags& f) {
   std::snprintf(title, sizeof title, "%s, %s homing, %s, k_odo %g, %d runs", plan.name.c_str(), f.homing.c_str(),
                 f.odometry_only ? "odometry only" : config.landmarks.regime.c_str(), config.filter.k_odo, f.runs);
   pic.title = title;
-  DrawPartRuns(plan, runs, pic).SavePng(f.common.out + "/part.png");
+  world::FloorPlan drawn = plan;  // the dock marker at the start actually used (--start)
+  drawn.dock = experiment.start;
+  DrawPartRuns(drawn, runs, pic).SavePng(f.common.out + "/part.png");
   // Fig. 15: the first run's particle-cloud spread over time.
   io::WriteFileAtomic(f.common.out + "/cloud_area.csv", CloudSpreadCsv(runs.front()));
   DrawCloudSpread(runs.front(), std::string(title) + ", seed " + std::to_string(runs.front().seed))
