@@ -234,20 +234,33 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 
     const Pose2 est = filter_.Estimate();
     const TransitCostMap costs(checker, est.position(), config_.transit.margin, config_.transit.end_search_radius);
-    const std::vector<RankedCandidate> ranked = RankCandidates(cands, costs, objective);
+    std::vector<RankedCandidate> ranked = RankCandidates(cands, costs, objective);
     decision.ranked = int(ranked.size());
     const RankedCandidate* chosen = nullptr;
     TransitResult plan;
-    for (const RankedCandidate& r : ranked) {
-      const auto q0 = std::chrono::steady_clock::now();
-      plan = transit.Plan(checker, est.position(), r.candidate.start.position(), uint32_t(rng_.NextU64()));
-      decision.ompl_seconds += Seconds(q0);
-      if (plan.ok()) {
-        chosen = &r;
-        break;
+    auto choose = [&] {
+      for (const RankedCandidate& r : ranked) {
+        const auto q0 = std::chrono::steady_clock::now();
+        plan = transit.Plan(checker, est.position(), r.candidate.start.position(), uint32_t(rng_.NextU64()));
+        decision.ompl_seconds += Seconds(q0);
+        if (plan.ok()) {
+          chosen = &r;
+          return;
+        }
+        ++decision.plans_failed;
+        dropped_.push_back(r.candidate.start);  // unreachable: dropped, not retried forever
       }
-      ++decision.plans_failed;
-      dropped_.push_back(r.candidate.start);  // unreachable: dropped, not retried forever
+    };
+    choose();
+    if (!chosen && config_.cleaner.free_floor_fallback) {
+      // No border candidate is worth a part (a tiny part beside furniture, say), but reachable
+      // known-free floor may remain: do not give up while it does (issue 5).
+      cands = generator.GenerateFreeFloor(view);
+      std::erase_if(cands, [this](const PartCandidate& c) { return Dropped(c); });
+      decision.candidates += int(cands.size());
+      ranked = RankCandidates(cands, costs, objective);
+      decision.ranked += int(ranked.size());
+      choose();
     }
     decision.chosen = chosen != nullptr;
 

@@ -56,6 +56,8 @@ struct BorderGroup {
   // (through a door into unvisited space), in direction `forward` along the line.
   bool doorway = false;
   int forward = +1;
+  // Free-floor groups: a frontier line that need not stay near nodes.
+  bool free_floor = false;
 };
 
 }  // namespace
@@ -67,6 +69,7 @@ const char* ToString(BorderKind k) {
     case BorderKind::kLaneStarts: return "lane_starts";
     case BorderKind::kLaneEnds: return "lane_ends";
     case BorderKind::kNodeFrontier: return "node_frontier";
+    case BorderKind::kFreeFloor: return "free_floor";
   }
   return "?";
 }
@@ -74,6 +77,14 @@ const char* ToString(BorderKind k) {
 PartCandidateGenerator::PartCandidateGenerator(const PartCandidateOptions& options) : options_(options) {}
 
 std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& view) const {
+  return GenerateImpl(view, false);
+}
+
+std::vector<PartCandidate> PartCandidateGenerator::GenerateFreeFloor(const PlanningView& view) const {
+  return GenerateImpl(view, true);
+}
+
+std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningView& view, bool free_floor) const {
   assert(view.belief && view.checker && view.cleaned);
   const PartCandidateOptions& o = options_;
   const occupancy::OccupancyGrid2D& belief = *view.belief;
@@ -192,6 +203,45 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
           }
     }
   }
+  if (free_floor) {
+    groups.clear();
+    if (node_dist.empty()) node_dist.assign(g.size(), std::numeric_limits<float>::infinity());
+    const Eigen::Vector2d u = part_axes.empty() ? Eigen::Vector2d(1.0, 0.0) : part_axes.front().first;
+    const Eigen::Vector2d dirs[4] = {u, -u, Left(u), -Left(u)};
+    const int stride = std::max(1, int(std::lround(o.free_floor_spacing / g.resolution)));
+    // One group per (direction, line, stretch): seeds on a stretch already taken add nothing.
+    std::vector<std::tuple<int, long, long>> taken;
+    for (int r = stride / 2; r < g.height; r += stride)
+      for (int cc = stride / 2; cc < g.width; cc += stride) {
+        const size_t idx = g.Index(cc, r);
+        if (belief.cells[idx] != CellState::kFree) continue;
+        const Eigen::Vector2d p = g.CellCenter(cc, r);
+        if (view.cleaned->PassesAt(p) > 0 || !checker.IsValidExact(p, o.lane_margin)) continue;
+        for (int di = 0; di < 4; ++di) {
+          const Eigen::Vector2d ow = dirs[di], d = Left(ow);
+          const double off = p.dot(ow), t0 = p.dot(d);
+          // Exact fit on known-free cells, and the predictor's own (conservative) clearance, so
+          // that the lane switch at either end is drivable in the prediction too.
+          auto fits = [&](double t) {
+            const Eigen::Vector2d q = off * ow + t * d;
+            return checker.IsValidExact(q, o.lane_margin) && may_drive(q);
+          };
+          double lo = t0, hi = t0;
+          while (hi - lo < 50.0 && fits(lo - step)) lo -= step;
+          while (hi - lo < 50.0 && fits(hi + step)) hi += step;
+          if (hi - lo < o.min_lane_length - 1e-9) continue;
+          const std::tuple<int, long, long> key{di, std::lround(off / g.resolution), std::lround(lo / step)};
+          if (std::find(taken.begin(), taken.end(), key) != taken.end()) continue;
+          taken.push_back(key);
+          BorderGroup grp{BorderKind::kFreeFloor, ow, {}, std::nullopt, -1};
+          grp.frontier = grp.free_floor = true;
+          grp.offset = off;
+          grp.t_lo = lo;
+          grp.t_hi = hi;
+          groups.push_back(grp);
+        }
+      }
+  }
   auto near_nodes = [&](const Eigen::Vector2d& p) {
     int c = 0, r = 0;
     g.CellOf(p.x(), p.y(), &c, &r);
@@ -234,7 +284,10 @@ std::vector<PartCandidate> PartCandidateGenerator::Generate(const PlanningView& 
         // The run through the seed point: walk both ways while the body fits and nodes are near.
         c = grp.offset;
         const double t0 = 0.5 * (grp.t_lo + grp.t_hi);
-        auto good = [&](double t) { return checker.IsValidExact(at(c, t), o.lane_margin) && near_nodes(at(c, t)); };
+        auto good = [&](double t) {
+          return checker.IsValidExact(at(c, t), o.lane_margin) &&
+                 (grp.free_floor ? may_drive(at(c, t)) : near_nodes(at(c, t)));
+        };
         t_lo = t_hi = t0;
         while (t_lo - step >= grp.t_lo && good(t_lo - step)) t_lo -= step;
         while (t_hi + step <= grp.t_hi && good(t_hi + step)) t_hi += step;

@@ -182,6 +182,48 @@ TEST(PartCandidateGenerator, BordersAgainstWallsGiveNoCandidate) {
   EXPECT_TRUE(RankCandidates(cands, costs, AreaVsTransitObjective()).empty());
 }
 
+// A tiny part in the corner of a room, under a shelf that leaves its borders no room: no border
+// candidate (doorway lanes aside) is worth a part, but the free floor beyond must still give one
+// (issue 5: the run must not end after a tiny first part while reachable floor remains).
+TEST(PartCandidateGenerator, FreeFloorCandidatesReachFloorNoBorderCandidateReaches) {
+  Scene s;
+  s.belief = MakeBelief(-0.5, -0.5, 6.5, 4.5, 0.05, CellState::kUnknown);
+  AddRoom(s.belief, {0.0, 0.0}, {6.0, 4.0});
+  testing::SetRect(s.belief, {0.0, 0.75}, {1.2, 0.85}, CellState::kOccupied);
+  s.checker = std::make_unique<FootprintChecker>(s.belief, kRadius);
+  s.cleaned = std::make_unique<occupancy::PortCoverage>(s.belief.geometry, 0.3);
+  int id = 0;
+  s.view.parts.push_back(MakePart(0, 0.2, 0.6, 0.2, 2, *s.cleaned, &id));
+  s.view.belief = &s.belief;
+  s.view.checker = s.checker.get();
+  s.view.cleaned = s.cleaned.get();
+  PartCandidateOptions o;
+  o.doorway_candidates = false;
+  const PartCandidateGenerator gen(o);
+  const TransitCostMap costs(*s.checker, {0.6, 0.5}, 0.04);
+  EXPECT_TRUE(RankCandidates(gen.Generate(s.view), costs, AreaVsTransitObjective()).empty());
+  const auto free = gen.GenerateFreeFloor(s.view);
+  ASSERT_FALSE(free.empty());
+  double best = 0.0;
+  for (const auto& c : free) {
+    EXPECT_EQ(c.border, BorderKind::kFreeFloor);
+    EXPECT_GE(c.first_lane_length, 0.6 - 1e-9) << c;
+    EXPECT_GT(c.gain_m2, 0.0) << c;
+    EXPECT_TRUE(DiskOverKnownFree(s.belief, c.start.position(), kRadius)) << c;
+    // Along the part's axes (x and y).
+    EXPECT_NEAR(std::sin(2.0 * c.start.theta), 0.0, 1e-9) << c;
+    best = std::max(best, c.gain_m2);
+  }
+  EXPECT_GT(best, 5.0);  // a good share of the 24 m^2 room
+  EXPECT_FALSE(RankCandidates(free, costs, AreaVsTransitObjective()).empty());
+  // Everything cleaned: nothing left.
+  for (double y = 0.15; y < 4.0; y += 0.1) {
+    for (double x = 0.15; x < 6.0; x += 0.05) s.cleaned->AddPose({x, y, 0.0});
+    s.cleaned->Break();
+  }
+  EXPECT_TRUE(gen.GenerateFreeFloor(s.view).empty());
+}
+
 TEST(PartRanking, NearerOfEqualCandidatesWinsAndSmallGainsAreDropped) {
   const Scene s = RoomWithOnePart();
   const auto cands = PartCandidateGenerator().Generate(s.view);

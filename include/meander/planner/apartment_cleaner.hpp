@@ -56,6 +56,9 @@ struct ApartmentCleanerOptions {
   double drop_radius = 0.15;          // [m] candidates starting this close to a dropped one are skipped
   double backoff = 0.05;              // [m] reverse this far after a bump before planning a transit
   int extra_lanes = 2;                // a planned part may run this many lanes beyond its prediction
+  // When no border candidate is worth a part, look for first lanes anywhere on known-free,
+  // uncleaned floor (PartCandidateGenerator::GenerateFreeFloor) before going home.
+  bool free_floor_fallback = true;
 
   template <class V>
   void Visit(V& v) {
@@ -76,6 +79,7 @@ struct ApartmentCleanerOptions {
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
     v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
     v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (2)");
+    v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
 

@@ -35,6 +35,7 @@ enum class BorderKind {
   kLaneStarts,       // across the part's lanes, past the ends with the smaller lane coordinate
   kLaneEnds,         // across, past the ends with the larger lane coordinate
   kNodeFrontier,     // a lane distance from some nodes, across one of the part's axes (irregular parts)
+  kFreeFloor,        // anywhere on known-free, uncleaned floor (when no border candidate is worth a part)
 };
 const char* ToString(BorderKind k);
 

@@ -41,6 +41,12 @@ struct PartCandidateOptions {
   // door is never entered.
   bool doorway_candidates = true;
   double max_doorway_lane = 3.0;  // [m] longest first lane of a part started straight away from a node (doors)
+  // Free-floor candidates (GenerateFreeFloor): first lanes through known-free, uncleaned floor
+  // anywhere, seeded on a lattice of this spacing. The planner asks for them only when no border
+  // candidate is worth a part, so that a tiny first part beside furniture does not end the run
+  // while reachable floor remains (issue 5).
+  double free_floor_spacing = 0.3;  // [m]
+
 
   template <class V>
   void Visit(V& v) {
@@ -56,6 +62,7 @@ struct PartCandidateOptions {
     v("frontier_candidates", frontier_candidates, "also propose first lanes a lane distance from single nodes");
     v("doorway_candidates", doorway_candidates, "also first lanes straight away from a node, e.g. through doors (on)");
     v("max_doorway_lane", max_doorway_lane, 0.3, 50.0, "longest first lane started straight away from a node, e.g. through a door [m] (3)");
+    v("free_floor_spacing", free_floor_spacing, 0.05, 5.0, "lattice spacing of free-floor candidate seeds [m] (0.3)");
   }
 };
 
@@ -72,9 +79,15 @@ class PartCandidateGenerator {
   explicit PartCandidateGenerator(const PartCandidateOptions& options = {});
   // Candidates in a fixed order (part, border, stretch, direction); gain filled in.
   std::vector<PartCandidate> Generate(const PlanningView& view) const;
+  // Candidates whose first lane runs through known-free floor not yet cleaned, anywhere on the
+  // belief map (kFreeFloor), along the axes of the first part (the map's axes when there is none).
+  // Their "previous lane" is whichever nodes lie a lane distance beside the first lane (often
+  // none: the first lane then runs on odometry). Reachability is the ranking's business.
+  std::vector<PartCandidate> GenerateFreeFloor(const PlanningView& view) const;
   const PartCandidateOptions& options() const { return options_; }
 
  private:
+  std::vector<PartCandidate> GenerateImpl(const PlanningView& view, bool free_floor) const;
   PartCandidateOptions options_;
 };
 
