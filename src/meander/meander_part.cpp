@@ -231,6 +231,20 @@ void MeanderPart::CaptureNode(bool correct) {
       p.cue = c.cue;
       ++progress_.homing_calls;
     }
+  } else if (options_.corrections && !prev && progress_.lane == 0 && spec_.guide == FirstLaneGuide::kMapNodes &&
+             spec_.nearby_landmark_radius > 0.0) {
+    // No border lane (a first lane across lane ends, from a frontier or on free floor): home
+    // against earlier parts' nodes around the robot, one per sector, so that the first lane is
+    // not on odometry alone (§10.1: "referring to nearby landmark views").
+    const Pose2 est = filter_.Estimate();
+    for (int id : map_.NodesAround(est.position(), spec_.nearby_landmark_radius, 4)) {
+      const topomap::MapNode& lm = map_.node(id);
+      if (lm.part_id == spec_.part_id) continue;
+      p.measurements.push_back(homing_.Home(lm.view, p.node.view, Predict(lm.estimate, est)));
+      p.landmark_ids.push_back(id);
+      p.cue = localization::HomingCue::kBoth;
+      ++progress_.homing_calls;
+    }
   }
   ++progress_.lane_nodes;
   pending_.push_back(std::move(p));

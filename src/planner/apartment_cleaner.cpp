@@ -290,6 +290,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     spec.next_side = cand.side > 0 ? meander::Side::kLeft : meander::Side::kRight;
     spec.guide = meander::FirstLaneGuide::kMapNodes;
     if (cand.border_lane_id) spec.border_lane = topomap::LaneKey{cand.parent_part, *cand.border_lane_id};
+    spec.nearby_landmark_radius = config_.cleaner.transit_landmark_radius;  // used only without a border lane
     // The part the planner chose, not a different one: its lanes are never longer than the first
     // lane along the border (§10.1), and it has at most a couple of lanes more than predicted, so
     // that it does not run on over floor already cleaned (the part itself knows no cleaned map).

@@ -216,7 +216,10 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
         const size_t idx = g.Index(cc, r);
         if (belief.cells[idx] != CellState::kFree) continue;
         const Eigen::Vector2d p = g.CellCenter(cc, r);
-        if (view.cleaned->PassesAt(p) > 0 || !checker.IsValidExact(p, o.lane_margin)) continue;
+        // Seeds on cleaned floor too: the known-free floor is mostly where the body has been
+        // (8 beams of 1 m see little more), and a lane from there into unseen floor is how the
+        // robot gets on; what counts is the uncleaned floor the predicted part sweeps (the gain).
+        if (!checker.IsValidExact(p, o.lane_margin)) continue;
         for (int di = 0; di < 4; ++di) {
           const Eigen::Vector2d ow = dirs[di], d = Left(ow);
           const double off = p.dot(ow), t0 = p.dot(d);
@@ -229,7 +232,9 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
           double lo = t0, hi = t0;
           while (hi - lo < 50.0 && fits(lo - step)) lo -= step;
           while (hi - lo < 50.0 && fits(hi + step)) hi += step;
-          if (hi - lo < o.min_lane_length - 1e-9) continue;
+          // Known free for at least a lane distance (the transit's goal and the lane's start);
+          // the lane may go on over floor not seen occupied (below), as doorway lanes do.
+          if (hi - lo < o.lane_distance - 1e-9) continue;
           const std::tuple<int, long, long> key{di, std::lround(off / g.resolution), std::lround(lo / step)};
           if (std::find(taken.begin(), taken.end(), key) != taken.end()) continue;
           taken.push_back(key);
@@ -268,6 +273,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
       t_lo -= std::max(o.border_tolerance, o.first_lane_overrun);
       t_hi += std::max(o.border_tolerance, o.first_lane_overrun);
       auto at = [&](double off, double t) -> Eigen::Vector2d { return off * ow + t * d; };
+      double known_lo = -std::numeric_limits<double>::infinity(), known_hi = -known_lo;  // free-floor groups
       if (grp.doorway) {
         c = grp.offset;
         const double t0 = grp.t_lo;
@@ -291,6 +297,15 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
         t_lo = t_hi = t0;
         while (t_lo - step >= grp.t_lo && good(t_lo - step)) t_lo -= step;
         while (t_hi + step <= grp.t_hi && good(t_hi + step)) t_hi += step;
+        if (grp.free_floor) {
+          // The range sensors see only about 1 m along 8 beams: known-free runs are short. The
+          // lane starts on known floor and runs on over floor not seen occupied (the part senses
+          // what is there), at most max_doorway_lane beyond it.
+          known_lo = t_lo;
+          known_hi = t_hi;
+          while (t_hi - known_hi < o.max_doorway_lane && may_drive(at(c, t_hi + step))) t_hi += step;
+          while (known_lo - t_lo < o.max_doorway_lane && may_drive(at(c, t_lo - step))) t_lo -= step;
+        }
       }
       // Stretches of the first lane where the body fits over known-free cells.
       const int n = int(std::floor((t_hi - t_lo) / step));
@@ -304,6 +319,11 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
         for (int dir : {+1, -1}) {
           if (grp.doorway && dir != grp.forward) continue;
           double ta = run_a, tb = run_b;
+          if (grp.free_floor) {
+            // The start on known-free floor.
+            if (dir > 0) ta = std::max(ta, known_lo);
+            else tb = std::min(tb, known_hi);
+          }
           if (!grp.frontier) {
             // Driven +d the start is ta: not before the nodes' reach, the end not past the overrun.
             if (dir > 0) {
@@ -387,6 +407,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
             }
           }
           cand.gain_m2 = gain_cells * g.cell_area();
+          if (grp.free_floor && cand.gain_m2 <= 0.0) continue;  // seeded on cleaned floor, sweeping only that
           out.push_back(std::move(cand));
         }
       }

@@ -129,5 +129,37 @@ TEST(MeanderPart, EndsWhenNoFurtherLaneFits) {
   EXPECT_LT(rig.robot.max_y() + 0.165, 1.2);  // the body never reached the far wall
 }
 
+// A first lane without a border lane (across lane ends, from a frontier, on free floor) homes
+// against earlier parts' nodes near it when asked to, and runs on odometry alone when not.
+TEST(MeanderPart, FirstLaneWithoutBorderLaneHomesAgainstNearbyNodesOfEarlierParts) {
+  for (const double radius : {0.0, 1.0}) {
+    Rig rig(4.0, 3.0, {0.5, 0.3, 0.0});
+    MeanderPartOptions o;
+    o.max_lanes = 1;
+    PartSpec first;
+    first.max_lane_length = 1.0;
+    MeanderPart(o, {}, RobotGeometry{}, first, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot).Run();
+    const int calls_before = rig.robot.calls();
+    const int nodes_before = rig.map.size();
+    PartSpec next;
+    next.part_id = 1;
+    next.lane_angle = kPi / 2;  // away from part 0's lane, along +y
+    next.next_side = Side::kRight;
+    next.guide = FirstLaneGuide::kMapNodes;
+    next.max_lane_length = 0.8;
+    next.nearby_landmark_radius = radius;
+    MeanderPart part(o, {}, RobotGeometry{}, next, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot);
+    part.Run();
+    ASSERT_GT(rig.map.size(), nodes_before + 3) << radius;
+    if (radius > 0) {
+      EXPECT_GT(part.progress().homing_calls, 0);
+      EXPECT_GT(rig.robot.calls(), calls_before);
+    } else {
+      EXPECT_EQ(part.progress().homing_calls, 0);
+      EXPECT_EQ(rig.robot.calls(), calls_before);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace meander::meander

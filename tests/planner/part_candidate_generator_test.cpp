@@ -216,12 +216,12 @@ TEST(PartCandidateGenerator, FreeFloorCandidatesReachFloorNoBorderCandidateReach
   }
   EXPECT_GT(best, 5.0);  // a good share of the 24 m^2 room
   EXPECT_FALSE(RankCandidates(free, costs, AreaVsTransitObjective()).empty());
-  // Everything cleaned: nothing left.
+  // Everything cleaned: nothing worth a part is left (the run can end).
   for (double y = 0.15; y < 4.0; y += 0.1) {
     for (double x = 0.15; x < 6.0; x += 0.05) s.cleaned->AddPose({x, y, 0.0});
     s.cleaned->Break();
   }
-  EXPECT_TRUE(gen.GenerateFreeFloor(s.view).empty());
+  EXPECT_TRUE(RankCandidates(gen.GenerateFreeFloor(s.view), costs, AreaVsTransitObjective()).empty());
 }
 
 TEST(PartRanking, NearerOfEqualCandidatesWinsAndSmallGainsAreDropped) {

@@ -29,6 +29,9 @@ struct PartSpec {
   std::optional<Side> wall_side;
   // kMapNodes: the lane of an earlier part that lane 0 runs next to (its "previous lane").
   std::optional<topomap::LaneKey> border_lane;
+  // kMapNodes without a border_lane: lane 0's nodes home against earlier parts' nodes within this
+  // radius of the estimate (one per quarter sector) [m]; 0 = lane 0 on odometry alone.
+  double nearby_landmark_radius = 0.0;
   // [m] lanes end after this length; 0 = no limit beyond snapshots, obstacles and the previous lane.
   double max_lane_length = 0.0;
 };
