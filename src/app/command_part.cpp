@@ -59,7 +59,7 @@ void RunPart(const PartFlags& f) {
     config.filter.k_odo_first_lane = 0.0;
     config.part.corrections = false;
   }
-  const world::FloorPlan plan = LoadPlanArgument(f.plan);
+  const world::FloorPlan plan = LoadPlanArgument(f.plan, config.robot);
   const std::optional<Pose2> start = f.start.empty() ? std::nullopt : std::optional<Pose2>(ParseStart(f.start));
   eval::PartExperimentConfig experiment = MakePartExperimentConfig(config, plan, start);
   experiment.keep_clouds = f.clouds;

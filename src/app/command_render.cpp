@@ -72,7 +72,7 @@ void RegisterRenderCommand(CLI::App& app) {
     if (*width > 0) options.width = *width;
     if (*height > 0) options.height = *height;
     options.camera_height = config.robot.camera_height;
-    const world::FloorPlan plan = LoadPlanArgument(*plan_arg);
+    const world::FloorPlan plan = LoadPlanArgument(*plan_arg, config.robot);
     Pose2 pose;
     if (!pose_text->empty()) {
       pose = ParsePose(*pose_text);

@@ -20,4 +20,11 @@ void AddPlanArgument(CLI::App* cmd, PlanArgument& plan) {
 
 world::FloorPlan LoadPlanArgument(const PlanArgument& plan) { return world::LoadFloorPlan(plan.path, plan.import); }
 
+world::FloorPlan LoadPlanArgument(const PlanArgument& plan, const RobotGeometry& robot) {
+  world::PlanImportOptions import = plan.import;
+  import.dock_clearance = robot.radius();
+  import.robot_height = robot.height;
+  return world::LoadFloorPlan(plan.path, import);
+}
+
 }  // namespace meander::app

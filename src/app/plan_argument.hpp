@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "meander/core/robot_geometry.hpp"
 #include "meander/world/floor_plan.hpp"
 #include "meander/world/floor_plan_loader.hpp"
 
@@ -21,5 +22,7 @@ void AddPlanArgument(CLI::App* cmd, PlanArgument& plan);
 
 // Loads the plan; throws InputError naming the file and field.
 world::FloorPlan LoadPlanArgument(const PlanArgument& plan);
+// The same, with the dock checked against the configured robot body (radius and height).
+world::FloorPlan LoadPlanArgument(const PlanArgument& plan, const RobotGeometry& robot);
 
 }  // namespace meander::app
