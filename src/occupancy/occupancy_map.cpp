@@ -76,6 +76,14 @@ void OccupancyMap::MarkTraversed(const Eigen::Vector2d& p, double radius) {
   }
 }
 
+void OccupancyMap::MarkContact(const Eigen::Vector2d& p) {
+  octomap::OcTree& tree = impl_->tree;
+  octomap::OcTreeKey key;
+  if (!tree.coordToKeyChecked(octomap::point3d(float(p.x()), float(p.y()), float(options_.sensor_height)), key)) return;
+  tree.updateNode(key, tree.getClampingThresMaxLog());  // creates the node if it is unknown
+  tree.setNodeValue(key, tree.getClampingThresMaxLog());
+}
+
 OccupancyGrid2D OccupancyMap::Project(const ProjectionOptions& o) const {
   const octomap::OcTree& tree = impl_->tree;
   double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;

@@ -137,6 +137,7 @@ bool ApartmentCleaner::RunPart(const meander::PartSpec& spec, const std::functio
   record.part_id = spec.part_id;
   record.end = meander::PartEndName(part.end_reason());
   bumped_ = part.end_reason() == meander::PartEnd::kBlocked || part.progress().bumps > 0;
+  if (part.end_reason() == meander::PartEnd::kBlocked) MarkContact(0.0);
   record.lanes = int(part.lanes().size());
   record.nodes = part.progress().nodes;
   record.belief_gain_m2 = cleaned_->CleanedArea() - before;
@@ -162,6 +163,7 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
     if (robot_.Bumped()) {
       ++transit_bumps_;
       bumped_ = true;
+      MarkContact(odo.ds_left + odo.ds_right >= 0.0 ? 0.0 : kPi);
       occupancy_.InsertScan(filter_.Estimate(), robot_.ReadRanges());
       Cycle(on_cycle);
       return false;
@@ -189,6 +191,18 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
     Cycle(on_cycle);
   }
   return true;
+}
+
+void ApartmentCleaner::MarkContact(double bearing) {
+  if (!config_.cleaner.mark_contacts) return;
+  // The contact lies on the body's rim, ahead in the direction of motion; which side is unknown,
+  // so the front and +-25 degrees are marked (a leg hit off-centre still ends up in the map).
+  const Pose2 est = filter_.Estimate();
+  const double r = config_.robot.radius() + 0.5 * config_.occupancy.resolution;
+  for (double db : {0.0, DegToRad(25.0), -DegToRad(25.0)}) {
+    const double a = est.theta + bearing + db;
+    occupancy_.MarkContact(est.position() + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
 }
 
 void ApartmentCleaner::BackOff(const std::function<void(const CleanerStatus&)>& on_cycle) {

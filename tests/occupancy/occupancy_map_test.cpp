@@ -79,6 +79,21 @@ TEST(OccupancyMap, TraversedDiskIsFreeAndAnOccupiedVoxelStaysWithinOneScan) {
   EXPECT_GT(map.Probability(0.52, 0.01, 0.05), 0.5);
 }
 
+TEST(OccupancyMap, ABumperContactIsOccupiedEvenWhereABeamSawFreeSpace) {
+  OccupancyMap map;
+  // A beam along x saw free space through (0.5, 0.02): a thin leg it missed.
+  RangeScan scan;
+  scan.readings.push_back({0.0, 0.0, false});
+  map.InsertScan(Pose2(0.0, 0.0, 0.0), scan);
+  EXPECT_EQ(map.Project({}).AtPoint({0.5, 0.02}), CellState::kFree);
+  map.MarkContact({0.5, 0.02});
+  map.MarkContact({2.0, 2.0});  // also where nothing was known
+  const OccupancyGrid2D g = map.Project({});
+  EXPECT_EQ(g.AtPoint({0.5, 0.02}), CellState::kOccupied);
+  EXPECT_EQ(g.AtPoint({2.0, 2.0}), CellState::kOccupied);
+  EXPECT_EQ(g.AtPoint({0.3, 0.02}), CellState::kFree);  // only the contact's voxel
+}
+
 TEST(OccupancyMap, RepeatedObservationsOverrideAnOutlier) {
   OccupancyMap map;
   const Pose2 pose(0.0, 0.0, 0.0);

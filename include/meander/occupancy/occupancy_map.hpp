@@ -71,6 +71,9 @@ class OccupancyMap {
   // The robot's body has been here, so the disk is free (it sensed no bumper): marks the voxels of
   // the band [0, sensor_height] whose centres lie within radius of the position as free for sure.
   void MarkTraversed(const Eigen::Vector2d& estimated_position, double radius);
+  // The bumper fired: something the range beams missed (a table leg) touches the body here. Marks
+  // the voxel of the band at this point as occupied for sure, so that the planner avoids it.
+  void MarkContact(const Eigen::Vector2d& estimated_point);
 
   OccupancyGrid2D Project(const ProjectionOptions& options) const;
   // The same, on a given grid (for comparing with another map cell by cell).

@@ -59,6 +59,9 @@ struct ApartmentCleanerOptions {
   // When no border candidate is worth a part, look for first lanes anywhere on known-free,
   // uncleaned floor (PartCandidateGenerator::GenerateFreeFloor) before going home.
   bool free_floor_fallback = true;
+  // A bump marks the contact on the body's rim as occupied in the occupancy map (table legs the
+  // 8 beams miss would otherwise be planned through again and again).
+  bool mark_contacts = true;
 
   template <class V>
   void Visit(V& v) {
@@ -79,6 +82,7 @@ struct ApartmentCleanerOptions {
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
     v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
     v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (2)");
+    v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -166,6 +170,8 @@ class ApartmentCleaner {
   bool OutOfTime() const;
   // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
+  // Marks the bumper contact (bearing of the motion in the body frame: 0 forward, pi backward).
+  void MarkContact(double bearing);
   std::vector<PlannerPart> PlannerParts() const;
   bool Dropped(const PartCandidate& c) const;
 
