@@ -205,6 +205,29 @@ void ApartmentCleaner::MarkContact(double bearing) {
   }
 }
 
+std::vector<Eigen::Vector2d> ApartmentCleaner::TrailHome() const {
+  // The estimated path backwards, a point every 0.1 m, loops cut short: from each point jump to
+  // the earliest (nearest the dock) point of the path within 0.15 m of it.
+  std::vector<Eigen::Vector2d> pts;
+  for (const Pose2& p : estimated_path_)
+    if (pts.empty() || (p.position() - pts.back()).norm() >= 0.1) pts.push_back(p.position());
+  std::vector<Eigen::Vector2d> out;
+  if (pts.empty()) return out;
+  out.push_back(filter_.Estimate().position());
+  for (int i = int(pts.size()) - 1; i > 0;) {
+    int j = i - 1;
+    for (int k = 0; k < i - 1; ++k)
+      if ((pts[size_t(k)] - pts[size_t(i)]).norm() < 0.15) {
+        j = k;
+        break;
+      }
+    out.push_back(pts[size_t(j)]);
+    i = j;
+  }
+  out.push_back(dock_.position());
+  return out;
+}
+
 void ApartmentCleaner::BackOff(const std::function<void(const CleanerStatus&)>& on_cycle) {
   const double v = config_.follower.speed;
   const int n = int(std::ceil(config_.cleaner.backoff / (v * robot_.CycleTime())));
@@ -328,6 +351,15 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 
     if (!plan.ok()) break;
     returned_home_ = Follow(plan.path, dock_.theta, on_cycle);
+  }
+  // The belief walls the robot in (scans at drifted estimates, bump marks): go home along its own
+  // trail, which the body has driven (§10.1: "use the map to return to its starting point").
+  for (int attempt = 0; config_.cleaner.trail_home && attempt <= config_.cleaner.max_replans && !returned_home_ && !OutOfTime();
+       ++attempt) {
+    if (bumped_) BackOff(on_cycle);
+    const std::vector<Eigen::Vector2d> trail = TrailHome();
+    if (trail.size() < 2) break;
+    returned_home_ = Follow(trail, dock_.theta, on_cycle);
   }
   status_.mode = CleanerMode::kDone;
   Cycle(on_cycle);

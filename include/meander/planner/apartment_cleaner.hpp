@@ -62,6 +62,8 @@ struct ApartmentCleanerOptions {
   // A bump marks the contact on the body's rim as occupied in the occupancy map (table legs the
   // 8 beams miss would otherwise be planned through again and again).
   bool mark_contacts = true;
+  // When no transit home can be planned, drive home along the estimated path backwards.
+  bool trail_home = true;
 
   template <class V>
   void Visit(V& v) {
@@ -82,6 +84,7 @@ struct ApartmentCleanerOptions {
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
     v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
     v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (2)");
+    v("trail_home", trail_home, "when no transit home can be planned, drive the estimated path back to the dock (on)");
     v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
@@ -172,6 +175,8 @@ class ApartmentCleaner {
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
   // Marks the bumper contact (bearing of the motion in the body frame: 0 forward, pi backward).
   void MarkContact(double bearing);
+  // The estimated path from here back to the dock, loops cut short.
+  std::vector<Eigen::Vector2d> TrailHome() const;
   std::vector<PlannerPart> PlannerParts() const;
   bool Dropped(const PartCandidate& c) const;
 
