@@ -60,8 +60,10 @@ struct ApartmentCleanerOptions {
   // uncleaned floor (PartCandidateGenerator::GenerateFreeFloor) before going home.
   bool free_floor_fallback = true;
   // A bump marks the contact on the body's rim as occupied in the occupancy map (table legs the
-  // 8 beams miss would otherwise be planned through again and again).
-  bool mark_contacts = true;
+  // 8 beams miss would otherwise be planned through again and again). Off by default: measured on
+  // the shipped plans (docs/RESULTS.md) it cuts collisions 5-10x but also coverage, because marks
+  // at drifted estimates close passages in the belief.
+  bool mark_contacts = false;
   // When no transit home can be planned, drive home along the estimated path backwards.
   bool trail_home = true;
 
@@ -85,7 +87,7 @@ struct ApartmentCleanerOptions {
     v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
     v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (2)");
     v("trail_home", trail_home, "when no transit home can be planned, drive the estimated path back to the dock (on)");
-    v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (on)");
+    v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (off: fewer collisions, less coverage)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
