@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "meander/core/angles.hpp"
 #include "meander/planner/footprint_checker.hpp"
@@ -205,6 +206,38 @@ void ApartmentCleaner::MarkContact(double bearing) {
   }
 }
 
+std::optional<Eigen::Vector2d> ApartmentCleaner::ExplorationGoal(const occupancy::OccupancyGrid2D& grid,
+                                                                  const FootprintChecker& checker,
+                                                                  const TransitCostMap& costs,
+                                                                  const Eigen::Vector2d& from) const {
+  const occupancy::GridGeometry& g = grid.geometry;
+  const double reach = config_.cleaner.exploration_reach;
+  std::optional<Eigen::Vector2d> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  const int stride = std::max(1, int(std::lround(0.15 / g.resolution)));
+  for (int r = 0; r < g.height; r += stride)
+    for (int c = 0; c < g.width; c += stride) {
+      if (grid.cells[g.Index(c, r)] != occupancy::CellState::kFree) continue;
+      const Eigen::Vector2d p = g.CellCenter(c, r);
+      if ((p - from).norm() < reach || !checker.IsValid(p, config_.transit.margin)) continue;
+      bool seen_before = false;
+      for (const Eigen::Vector2d& e : explored_) seen_before = seen_before || (e - p).norm() < reach;
+      if (seen_before) continue;
+      bool frontier = false;  // unknown floor within reach, in one of 8 directions
+      for (int k = 0; k < 8 && !frontier; ++k) {
+        const double a = k * kPi / 4;
+        frontier = grid.AtPoint(p + reach * Eigen::Vector2d(std::cos(a), std::sin(a))) == occupancy::CellState::kUnknown;
+      }
+      if (!frontier) continue;
+      const double cost = costs.CostTo(p);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = p;
+      }
+    }
+  return best;
+}
+
 std::vector<Eigen::Vector2d> ApartmentCleaner::TrailHome() const {
   // The estimated path backwards, a point every 0.1 m, loops cut short: from each point jump to
   // the earliest (nearest the dock) point of the path within 0.15 m of it.
@@ -303,6 +336,19 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 
     decision.wall_seconds = Seconds(t0);
     decisions_.push_back(decision);
+    if (!chosen && explorations_ < config_.cleaner.max_explorations) {
+      // Nothing worth a part in what the robot knows; 8 beams of 1 m see little beyond where the
+      // body has been, so drive to the nearest reachable edge of the known-free floor (scanning
+      // on the way) and decide again there.
+      if (const auto goal = ExplorationGoal(grid, checker, costs, est.position())) {
+        ++explorations_;
+        explored_.push_back(*goal);
+        status_.mode = CleanerMode::kTransit;
+        const TransitResult p = transit.Plan(checker, est.position(), *goal, uint32_t(rng_.NextU64()));
+        if (p.ok()) Follow(p.path, std::nullopt, on_cycle);
+        continue;
+      }
+    }
     if (!chosen) break;
 
     const PartCandidate cand = chosen->candidate;

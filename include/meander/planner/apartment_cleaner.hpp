@@ -32,6 +32,7 @@
 #include "meander/planner/part_candidate_generator.hpp"
 #include "meander/planner/part_objective.hpp"
 #include "meander/planner/path_follower.hpp"
+#include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/transit_planner.hpp"
 #include "meander/topomap/landmark_selector.hpp"
 #include "meander/topomap/topo_metric_map.hpp"
@@ -66,6 +67,10 @@ struct ApartmentCleanerOptions {
   bool mark_contacts = false;
   // When no transit home can be planned, drive home along the estimated path backwards.
   bool trail_home = true;
+  // When nothing is worth a part, drive to the nearest reachable edge of the known-free floor
+  // (unknown floor within exploration_reach) and decide again; at most this often per run.
+  int max_explorations = 30;
+  double exploration_reach = 0.5;  // [m]
 
   template <class V>
   void Visit(V& v) {
@@ -86,6 +91,8 @@ struct ApartmentCleanerOptions {
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
     v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
     v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (2)");
+    v("max_explorations", max_explorations, 0, 100000, "drives to the edge of the known-free floor when nothing is worth a part (30)");
+    v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
     v("trail_home", trail_home, "when no transit home can be planned, drive the estimated path back to the dock (on)");
     v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (off: fewer collisions, less coverage)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
@@ -179,6 +186,9 @@ class ApartmentCleaner {
   void MarkContact(double bearing);
   // The estimated path from here back to the dock, loops cut short.
   std::vector<Eigen::Vector2d> TrailHome() const;
+  // The nearest reachable known-free point with unknown floor near it, not near an earlier goal.
+  std::optional<Eigen::Vector2d> ExplorationGoal(const occupancy::OccupancyGrid2D& grid, const FootprintChecker& checker,
+                                                 const TransitCostMap& costs, const Eigen::Vector2d& from) const;
   std::vector<PlannerPart> PlannerParts() const;
   bool Dropped(const PartCandidate& c) const;
 
@@ -195,6 +205,8 @@ class ApartmentCleaner {
   std::vector<PartRecord> parts_;
   std::vector<DecisionRecord> decisions_;
   std::vector<Pose2> dropped_;
+  std::vector<Eigen::Vector2d> explored_;  // exploration goals so far
+  int explorations_ = 0;
   Pose2 dock_;
   Pose2 last_mark_;
   int absorbed_nodes_ = 0;
