@@ -345,7 +345,17 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
         explored_.push_back(*goal);
         status_.mode = CleanerMode::kTransit;
         const TransitResult p = transit.Plan(checker, est.position(), *goal, uint32_t(rng_.NextU64()));
-        if (p.ok()) Follow(p.path, std::nullopt, on_cycle);
+        if (p.ok()) {
+          Follow(p.path, std::nullopt, on_cycle);
+        } else if (config_.cleaner.trail_home) {
+          // Walled in by its own belief: back along the trail the body drove, a metre or so.
+          std::vector<Eigen::Vector2d> back = TrailHome();
+          double len = 0.0;
+          size_t n = 1;
+          for (; n < back.size() && len < 1.0; ++n) len += (back[n] - back[n - 1]).norm();
+          back.resize(n);
+          if (back.size() >= 2) Follow(back, std::nullopt, on_cycle);
+        }
         continue;
       }
     }
