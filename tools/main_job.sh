@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# Sets up, builds, and runs the main job on a shipped apartment, writing its results to runs/.
+# Sets up, builds, and runs the main job: a whole-apartment cleaning run on a shipped apartment,
+# writing its coverage map and the other outputs to runs/<plan>/.
+#   tools/main_job.sh [PLAN] [OUT] [extra meander clean flags...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)" --target meander
-plan=${1:-floorplans/apartment_a.yaml}
-out=${2:-runs/apartment_a}
-mkdir -p "$out"
+plan=${1:-floorplans/family_apartment.yaml}
+out=${2:-runs/$(basename "${plan%.*}")}
+shift $(( $# > 2 ? 2 : $# ))
 ./build/meander show "$plan" --out "$out/plan.png"
-./build/meander render "$plan" --out "$out/dock_view.png"
-echo "main job: wrote $out/plan.png and $out/dock_view.png"
+./build/meander clean "$plan" --out "$out" --homing minwarp "$@"
+echo "main job: coverage map $out/coverage.png, metrics $out/metrics.json, summary:"
+cat "$out/summary.txt"
