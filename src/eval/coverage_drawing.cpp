@@ -13,6 +13,38 @@ constexpr io::Rgb kMissed{255, 120, 0};  // warning orange
 // Cleaned: light to dark green by passes 1, 2, 3+.
 constexpr io::Rgb kCleaned[3] = {{190, 235, 190}, {110, 195, 120}, {40, 130, 60}};
 
+// The plan drawn as the background, and a walk over every picture pixel inside a grid's extent
+// with the world point at the pixel's centre: coverage and belief are both overlays of this kind.
+struct PlanCanvas {
+  io::Canvas canvas;
+  double ppm;
+};
+
+PlanCanvas DrawPlanBackground(const world::FloorPlan& plan, const CoverageDrawOptions& o) {
+  world::PlanDrawOptions po;
+  po.px_per_metre = o.px_per_metre;
+  po.robot_radius = o.robot_radius;
+  po.robot_height = o.robot_height;
+  io::Canvas canvas = world::DrawFloorPlan(plan, po);
+  const double ppm = world::PlanPixelsPerMetre(plan, po);
+  return {std::move(canvas), ppm};
+}
+
+template <class Geometry, class PixelFn>
+void ForEachPixelOver(const io::Canvas& canvas, double ppm, const Geometry& g, PixelFn fn) {
+  const Eigen::Vector2d p0 = canvas.ToPixel({g.origin_x, g.y_max()});
+  const Eigen::Vector2d p1 = canvas.ToPixel({g.x_max(), g.origin_y});
+  const int c0 = std::max(0, int(std::floor(p0.x()))), c1 = std::min(canvas.width(), int(std::ceil(p1.x())));
+  const int r0 = std::max(0, int(std::floor(p0.y()))), r1 = std::min(canvas.height(), int(std::ceil(p1.y())));
+  for (int r = r0; r < r1; ++r) {
+    for (int c = c0; c < c1; ++c) {
+      const double x = g.origin_x + (c + 0.5 - p0.x()) / ppm;
+      const double y = g.y_max() - (r + 0.5 - p0.y()) / ppm;
+      fn(c, r, x, y);
+    }
+  }
+}
+
 }  // namespace
 
 io::Rgb PartColour(int part) {
@@ -26,33 +58,21 @@ io::Rgb PartColour(int part) {
 io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floor,
                         const occupancy::PortCoverage& cleaned, const std::vector<PathStretch>& path,
                         const CoverageDrawOptions& o) {
-  world::PlanDrawOptions po;
-  po.px_per_metre = o.px_per_metre;
-  po.robot_radius = o.robot_radius;
-  po.robot_height = o.robot_height;
-  io::Canvas canvas = world::DrawFloorPlan(plan, po);
-  const double ppm = world::PlanPixelsPerMetre(plan, po);
+  PlanCanvas pc = DrawPlanBackground(plan, o);
+  io::Canvas& canvas = pc.canvas;
   const auto& g = floor.geometry;
-  const Eigen::Vector2d p0 = canvas.ToPixel({g.origin_x, g.y_max()});
-  const Eigen::Vector2d p1 = canvas.ToPixel({g.x_max(), g.origin_y});
-  const int c0 = std::max(0, int(std::floor(p0.x()))), c1 = std::min(canvas.width(), int(std::ceil(p1.x())));
-  const int r0 = std::max(0, int(std::floor(p0.y()))), r1 = std::min(canvas.height(), int(std::ceil(p1.y())));
   const auto& passes = cleaned.passes();
-  for (int r = r0; r < r1; ++r) {
-    for (int c = c0; c < c1; ++c) {
-      const double x = g.origin_x + (c + 0.5 - p0.x()) / ppm;
-      const double y = g.y_max() - (r + 0.5 - p0.y()) / ppm;
-      int col = 0, row = 0;
-      g.CellOf(x, y, &col, &row);
-      if (!g.Contains(col, row)) continue;
-      const size_t i = g.Index(col, row);
-      if (passes[i] > 0) {
-        canvas.SetPixel(c, r, kCleaned[std::min<int>(passes[i], 3) - 1]);
-      } else if (floor.cleanable[i]) {
-        canvas.SetPixel(c, r, kMissed);
-      }
+  ForEachPixelOver(canvas, pc.ppm, g, [&](int c, int r, double x, double y) {
+    int col = 0, row = 0;
+    g.CellOf(x, y, &col, &row);
+    if (!g.Contains(col, row)) return;
+    const size_t i = g.Index(col, row);
+    if (passes[i] > 0) {
+      canvas.SetPixel(c, r, kCleaned[std::min<int>(passes[i], 3) - 1]);
+    } else if (floor.cleanable[i]) {
+      canvas.SetPixel(c, r, kMissed);
     }
-  }
+  });
   for (const PathStretch& s : path) {
     std::vector<Eigen::Vector2d> pts;
     pts.reserve(s.poses.size());
@@ -65,39 +85,26 @@ io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floo
     }
   }
   if (!o.title.empty()) canvas.TextPx(8, 18, o.title, {20, 20, 20}, 0.5, 1);
-  return canvas;
+  return std::move(pc.canvas);
 }
 
 io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGrid2D& belief,
                       const std::vector<Pose2>& estimated_path, const std::vector<PathStretch>& true_path,
                       const CoverageDrawOptions& o) {
-  world::PlanDrawOptions po;
-  po.px_per_metre = o.px_per_metre;
-  po.robot_radius = o.robot_radius;
-  po.robot_height = o.robot_height;
-  io::Canvas canvas = world::DrawFloorPlan(plan, po);
-  const double ppm = world::PlanPixelsPerMetre(plan, po);
-  const auto& g = belief.geometry;
-  const Eigen::Vector2d p0 = canvas.ToPixel({g.origin_x, g.y_max()});
-  const Eigen::Vector2d p1 = canvas.ToPixel({g.x_max(), g.origin_y});
-  const int c0 = std::max(0, int(std::floor(p0.x()))), c1 = std::min(canvas.width(), int(std::ceil(p1.x())));
-  const int r0 = std::max(0, int(std::floor(p0.y()))), r1 = std::min(canvas.height(), int(std::ceil(p1.y())));
+  PlanCanvas pc = DrawPlanBackground(plan, o);
+  io::Canvas& canvas = pc.canvas;
   auto blend = [](io::Rgb a, io::Rgb b, double t) {
     auto m = [t](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
     return io::Rgb{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
   };
-  for (int r = r0; r < r1; ++r) {
-    for (int c = c0; c < c1; ++c) {
-      const double x = g.origin_x + (c + 0.5 - p0.x()) / ppm;
-      const double y = g.y_max() - (r + 0.5 - p0.y()) / ppm;
-      const occupancy::CellState st = belief.AtPoint({x, y});
-      if (st == occupancy::CellState::kFree) {
-        canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {120, 170, 255}, 0.45));
-      } else if (st == occupancy::CellState::kOccupied) {
-        canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {150, 0, 0}, 0.8));
-      }
+  ForEachPixelOver(canvas, pc.ppm, belief.geometry, [&](int c, int r, double x, double y) {
+    const occupancy::CellState st = belief.AtPoint({x, y});
+    if (st == occupancy::CellState::kFree) {
+      canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {120, 170, 255}, 0.45));
+    } else if (st == occupancy::CellState::kOccupied) {
+      canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {150, 0, 0}, 0.8));
     }
-  }
+  });
   for (const PathStretch& s : true_path) {
     std::vector<Eigen::Vector2d> pts;
     for (const Pose2& p : s.poses) pts.push_back(p.position());
@@ -107,7 +114,7 @@ io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGr
   for (const Pose2& p : estimated_path) est.push_back(p.position());
   if (est.size() >= 2) canvas.Polyline(est, {20, 60, 200}, 1);
   if (!o.title.empty()) canvas.TextPx(8, 18, o.title, {20, 20, 20}, 0.5, 1);
-  return canvas;
+  return std::move(pc.canvas);
 }
 
 void WriteCoverageCountMap(const occupancy::PortCoverage& cleaned, const std::string& yaml_path) {
