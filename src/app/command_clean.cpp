@@ -26,6 +26,7 @@ struct CleanFlags {
   std::string homing = "noise";
   std::string localization = "filter";
   std::string dock;  // "x,y,theta"
+  std::string decisions;  // folder for one picture per planner decision
 };
 
 Pose2 ParseDock(const std::string& s) {
@@ -61,6 +62,8 @@ void RegisterCleanCommand(CLI::App& app) {
                   "share of missed floor)")
       ->capture_default_str();
   cmd->add_option("--dock", clean->dock, "Start pose x,y,theta (default: the plan's dock, else one chosen)");
+  cmd->add_option("--decisions", clean->decisions,
+                  "Write one picture per planner decision (belief, candidates, the choice) into this folder");
   cmd->callback([plan_arg, flags, clean]() {
     AppConfig config = LoadAppConfig(*flags);
     if (clean->localization != "filter" && clean->localization != "perfect")
@@ -117,12 +120,23 @@ void RegisterCleanCommand(CLI::App& app) {
     const auto renderer = MakeRendererFor(clean->homing, config, plan);
     io::EnsureDirectory(flags->out);
 
+    if (!clean->decisions.empty()) io::EnsureDirectory(clean->decisions);
+    eval::CoverageDrawOptions decision_draw;
+    decision_draw.robot_radius = config.robot.radius();
+    decision_draw.robot_height = config.robot.height;
+    auto on_decision = [&](const planner::DecisionSnapshot& d) {
+      if (clean->decisions.empty()) return;
+      char name[64];
+      std::snprintf(name, sizeof name, "/decision_%04d.png", d.index);
+      eval::DrawDecision(plan, d, 12, decision_draw).SavePng(clean->decisions + name);
+    };
     ProgressBar bar("clean", 100.0);
     const eval::CleaningRunResult r = eval::RunCleaning(
         plan, c, flags->seed, homing, renderer.get(), [&bar](const planner::CleanerStatus& s, double cov) {
           bar.Update(100.0 * cov, "t " + Fixed(s.time / 60.0, 1) + " min, part " + std::to_string(s.part) + " " +
                                       planner::ToString(s.mode));
-        });
+        },
+        on_decision);
     bar.Finish();
 
     const std::string dir = flags->out + "/";

@@ -117,6 +117,46 @@ io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGr
   return std::move(pc.canvas);
 }
 
+io::Canvas DrawDecision(const world::FloorPlan& plan, const planner::DecisionSnapshot& d, int candidates_shown,
+                        const CoverageDrawOptions& o) {
+  PlanCanvas pc = DrawPlanBackground(plan, o);
+  io::Canvas& canvas = pc.canvas;
+  auto blend = [](io::Rgb a, io::Rgb b, double t) {
+    auto m = [t](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
+    return io::Rgb{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
+  };
+  ForEachPixelOver(canvas, pc.ppm, d.belief->geometry, [&](int c, int r, double x, double y) {
+    const occupancy::CellState st = d.belief->AtPoint({x, y});
+    if (d.cleaned->PassesAt({x, y}) > 0) {
+      canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {60, 170, 60}, 0.45));
+    } else if (st == occupancy::CellState::kFree) {
+      canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {120, 170, 255}, 0.45));
+    }
+    if (st == occupancy::CellState::kOccupied) canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {150, 0, 0}, 0.8));
+  });
+  const int n = std::min<int>(candidates_shown, int(d.ranked->size()));
+  for (int i = n - 1; i >= 0; --i) {
+    const planner::RankedCandidate& rc = (*d.ranked)[size_t(i)];
+    const bool chosen = d.chosen == &rc;
+    const io::Rgb col = chosen ? io::Rgb{220, 0, 200} : io::Rgb{230, 140, 0};
+    for (const auto& [a, b] : rc.candidate.predicted_lanes) canvas.Line(a, b, col, chosen ? 2 : 1);
+    canvas.Arrow(rc.candidate.start.position(), rc.candidate.start.theta, 0.25, col, chosen ? 2 : 1);
+  }
+  if (d.path && d.path->size() >= 2) canvas.Polyline(*d.path, {220, 0, 200}, 1, true);
+  canvas.Circle(d.estimate.position(), o.robot_radius, {20, 60, 200}, 2);
+  canvas.Arrow(d.estimate.position(), d.estimate.theta, 0.25, {20, 60, 200}, 2);
+  char buf[256];
+  if (d.chosen) {
+    std::snprintf(buf, sizeof buf, "decision %d at %.0f s: %zu ranked, chosen %s gain %.2f m^2, transit %.2f m",
+                  d.index, d.time, d.ranked->size(), planner::ToString(d.chosen->candidate.border),
+                  d.chosen->candidate.gain_m2, d.chosen->transit_estimate);
+  } else {
+    std::snprintf(buf, sizeof buf, "decision %d at %.0f s: %zu ranked, none chosen", d.index, d.time, d.ranked->size());
+  }
+  canvas.TextPx(8, 18, buf, {20, 20, 20}, 0.5, 1);
+  return std::move(pc.canvas);
+}
+
 void WriteCoverageCountMap(const occupancy::PortCoverage& cleaned, const std::string& yaml_path) {
   std::vector<uint8_t> v(cleaned.passes().size());
   for (size_t i = 0; i < v.size(); ++i) v[i] = uint8_t(std::min<int>(cleaned.passes()[i], 255));

@@ -11,7 +11,8 @@ namespace meander::eval {
 
 CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunConfig& config, uint64_t seed,
                               const HomingFactory& make_homing, const world::PanoramicRenderer* renderer,
-                              const std::function<void(const planner::CleanerStatus&, double)>& progress) {
+                              const std::function<void(const planner::CleanerStatus&, double)>& progress,
+                              const std::function<void(const planner::DecisionSnapshot&)>& on_decision) {
   const auto t0 = std::chrono::steady_clock::now();
   CleaningRunResult r;
   r.seed = seed;
@@ -38,6 +39,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   topomap::TopoMetricMap map;
   topomap::LandmarkSelector landmarks(config.landmarks);
   planner::ApartmentCleaner cleaner(config.cleaner, robot, filter, map, landmarks, *homing, seed);
+  cleaner.SetDecisionObserver(on_decision);
 
   // --- the truth, recorded cycle by cycle (world side) ---
   size_t seen = 1;  // true_path()[0] is the start

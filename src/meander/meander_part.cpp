@@ -39,6 +39,7 @@ const char* PartEndName(PartEnd end) {
     case PartEnd::kNoSpace: return "no_space";
     case PartEnd::kBlocked: return "blocked";
     case PartEnd::kCycleLimit: return "cycle_limit";
+    case PartEnd::kCleaned: return "cleaned";
   }
   return "?";
 }
@@ -183,9 +184,27 @@ RangeScan MeanderPart::WallSideBeams(const RangeScan& scan) const {
   return out;
 }
 
+bool MeanderPart::AheadCleaned(const Pose2& est) const {
+  if (!spec_.cleaned_share) return false;
+  const Eigen::Vector2d dir = line_.direction();
+  const Eigen::Vector2d a = est.position() + 0.05 * dir;
+  return spec_.cleaned_share(a, a + options_.cleaned_lookahead * dir, options_.cleaned_strip) >=
+         options_.cleaned_stop_share;
+}
+
 bool MeanderPart::DriveLane() {
   const Pose2 est = filter_.Estimate();
   const double tolerance = 0.5 * options_.node_distance;
+  if (AheadCleaned(est)) {
+    // The floor ahead was cleaned before (by the robot's own account): the lane ends here, and
+    // a lane that cannot even begin ends the part.
+    if (progress_.lane_nodes < 2) {
+      Finish(PartEnd::kCleaned);
+      return false;
+    }
+    FinishLane();
+    return false;
+  }
   if (FrontClearance(robot_.ReadRanges()) < options_.front_stop || line_.Along(est.position()) > lane_limit_ + tolerance) {
     FinishLane();
     return false;

@@ -106,6 +106,23 @@ uint16_t PortCoverage::PassesAt(const Eigen::Vector2d& p) const {
   return geometry_.Contains(c, r) ? passes_[geometry_.Index(c, r)] : 0;
 }
 
+double PortCoverage::CleanedShare(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double width) const {
+  const double len = (b - a).norm();
+  if (len <= 0.0) return PassesAt(a) > 0 ? 1.0 : 0.0;
+  const Eigen::Vector2d along = (b - a) / len, across(-along.y(), along.x());
+  // Samples at half the cell size: every cell of the strip is seen at least once.
+  const double step = 0.5 * geometry_.resolution;
+  const int ns = std::max(1, int(std::ceil(len / step))), nw = std::max(1, int(std::ceil(width / step)));
+  int cleaned = 0, total = 0;
+  for (int i = 0; i <= ns; ++i)
+    for (int j = 0; j <= nw; ++j) {
+      const Eigen::Vector2d p = a + (len * i / ns) * along + width * (double(j) / nw - 0.5) * across;
+      ++total;
+      cleaned += PassesAt(p) > 0;
+    }
+  return double(cleaned) / double(total);
+}
+
 double PortCoverage::RepeatedShare() const {
   const size_t c = CleanedCells();
   return c == 0 ? 0.0 : double(RepeatedCells()) / double(c);

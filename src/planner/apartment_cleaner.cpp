@@ -284,6 +284,15 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   RunPart(first, on_cycle, PartRecord{}, 0);
 
   const TransitPlanner transit(config_.transit);
+  TransitPlannerOptions tight = config_.transit;
+  tight.margin = std::min(tight.margin, config_.cleaner.tight_margin);
+  const TransitPlanner tight_transit(tight);
+  // A path with the full margin if there is one, else with the tight margin.
+  auto plan_to = [&](const FootprintChecker& c, const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+    TransitResult p = transit.Plan(c, from, to, uint32_t(rng_.NextU64()));
+    if (!p.ok()) p = tight_transit.Plan(c, from, to, uint32_t(rng_.NextU64()));
+    return p;
+  };
   const PartCandidateGenerator generator(config_.candidates);
   const AreaVsTransitObjective objective(config_.objective);
   int next_id = 1;
@@ -303,48 +312,75 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     decision.candidates = int(cands.size());
 
     const Pose2 est = filter_.Estimate();
-    const TransitCostMap costs(checker, est.position(), config_.transit.margin, config_.transit.end_search_radius);
-    std::vector<RankedCandidate> ranked = RankCandidates(cands, costs, objective);
-    decision.ranked = int(ranked.size());
+    const std::vector<PartCandidate> border_cands = std::move(cands);
+    std::vector<RankedCandidate> ranked;
     const RankedCandidate* chosen = nullptr;
     TransitResult plan;
-    auto choose = [&] {
-      for (const RankedCandidate& r : ranked) {
-        const auto q0 = std::chrono::steady_clock::now();
-        plan = transit.Plan(checker, est.position(), r.candidate.start.position(), uint32_t(rng_.NextU64()));
-        decision.ompl_seconds += Seconds(q0);
-        if (plan.ok()) {
-          chosen = &r;
-          return;
+    std::optional<TransitCostMap> costs;
+    // The full margin first; when nothing can be reached with it (the robot stands where a lane
+    // left it, in a tight corner of known-free floor), the tight one.
+    for (const TransitPlanner* tp : {&transit, &tight_transit}) {
+      costs.emplace(checker, est.position(), tp->options().margin, config_.transit.end_search_radius);
+      auto choose = [&] {
+        for (const RankedCandidate& r : ranked) {
+          const auto q0 = std::chrono::steady_clock::now();
+          plan = tp->Plan(checker, est.position(), r.candidate.start.position(), uint32_t(rng_.NextU64()));
+          decision.ompl_seconds += Seconds(q0);
+          if (plan.ok()) {
+            chosen = &r;
+            return;
+          }
+          ++decision.plans_failed;
+          dropped_.push_back(r.candidate.start);  // unreachable: dropped, not retried forever
         }
-        ++decision.plans_failed;
-        dropped_.push_back(r.candidate.start);  // unreachable: dropped, not retried forever
+      };
+      std::vector<PartCandidate> all = border_cands;
+      if (config_.cleaner.free_floor_always) {
+        std::vector<PartCandidate> ff = generator.GenerateFreeFloor(view);
+        std::erase_if(ff, [this](const PartCandidate& c) { return Dropped(c); });
+        decision.candidates += int(ff.size());
+        all.insert(all.end(), ff.begin(), ff.end());
       }
-    };
-    choose();
-    if (!chosen && config_.cleaner.free_floor_fallback) {
-      // No border candidate is worth a part (a tiny part beside furniture, say), but reachable
-      // known-free floor may remain: do not give up while it does (issue 5).
-      cands = generator.GenerateFreeFloor(view);
-      std::erase_if(cands, [this](const PartCandidate& c) { return Dropped(c); });
-      decision.candidates += int(cands.size());
-      ranked = RankCandidates(cands, costs, objective);
+      ranked = RankCandidates(all, *costs, objective);
       decision.ranked += int(ranked.size());
       choose();
+      if (!chosen && config_.cleaner.free_floor_fallback && !config_.cleaner.free_floor_always) {
+        // No border candidate is worth a part (a tiny part beside furniture, say), but reachable
+        // known-free floor may remain: do not give up while it does (issue 5).
+        std::vector<PartCandidate> ff = generator.GenerateFreeFloor(view);
+        std::erase_if(ff, [this](const PartCandidate& c) { return Dropped(c); });
+        decision.candidates += int(ff.size());
+        ranked = RankCandidates(ff, *costs, objective);
+        decision.ranked += int(ranked.size());
+        choose();
+      }
+      if (chosen) break;
     }
     decision.chosen = chosen != nullptr;
 
     decision.wall_seconds = Seconds(t0);
     decisions_.push_back(decision);
+    if (observer_) {
+      DecisionSnapshot snap;
+      snap.index = int(decisions_.size()) - 1;
+      snap.time = robot_.Now();
+      snap.estimate = est;
+      snap.belief = &grid;
+      snap.cleaned = cleaned_.get();
+      snap.ranked = &ranked;
+      snap.chosen = chosen;
+      snap.path = chosen ? &plan.path : nullptr;
+      observer_(snap);
+    }
     if (!chosen && explorations_ < config_.cleaner.max_explorations) {
       // Nothing worth a part in what the robot knows; 8 beams of 1 m see little beyond where the
       // body has been, so drive to the nearest reachable edge of the known-free floor (scanning
       // on the way) and decide again there.
-      if (const auto goal = ExplorationGoal(grid, checker, costs, est.position())) {
+      if (const auto goal = ExplorationGoal(grid, checker, *costs, est.position())) {
         ++explorations_;
         explored_.push_back(*goal);
         status_.mode = CleanerMode::kTransit;
-        const TransitResult p = transit.Plan(checker, est.position(), *goal, uint32_t(rng_.NextU64()));
+        const TransitResult p = plan_to(checker, est.position(), *goal);
         if (p.ok()) {
           Follow(p.path, std::nullopt, on_cycle);
         } else if (config_.cleaner.trail_home) {
@@ -368,8 +404,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       if (bumped_) BackOff(on_cycle);
       const occupancy::OccupancyGrid2D g2 = BeliefGrid();
       const FootprintChecker c2(g2, config_.robot.radius());
-      const TransitResult p2 =
-          transit.Plan(c2, filter_.Estimate().position(), cand.start.position(), uint32_t(rng_.NextU64()));
+      const TransitResult p2 = plan_to(c2, filter_.Estimate().position(), cand.start.position());
       if (!p2.ok()) break;
       arrived = Follow(p2.path, cand.start.theta, on_cycle);
     }
@@ -388,6 +423,9 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     // lane along the border (§10.1), and it has at most a couple of lanes more than predicted, so
     // that it does not run on over floor already cleaned (the part itself knows no cleaned map).
     spec.max_lane_length = cand.first_lane_length + config_.part.node_distance;
+    spec.cleaned_share = [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double w) {
+      return cleaned_->CleanedShare(a, b, w);
+    };
     const int max_lanes = int(cand.predicted_lanes.size()) + config_.cleaner.extra_lanes;
     PartRecord rec;
     rec.parent = cand.parent_part;
@@ -402,9 +440,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     if (bumped_) BackOff(on_cycle);
     const occupancy::OccupancyGrid2D grid = BeliefGrid();
     const FootprintChecker checker(grid, config_.robot.radius());
-    const TransitResult plan = transit.Plan(checker, filter_.Estimate().position(), dock_.position(),
-                                            uint32_t(rng_.NextU64()));
-
+    const TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
     if (!plan.ok()) break;
     returned_home_ = Follow(plan.path, dock_.theta, on_cycle);
   }

@@ -11,6 +11,7 @@
 #include "meander/eval/coverage.hpp"
 #include "meander/io/canvas.hpp"
 #include "meander/occupancy/port_coverage.hpp"
+#include "meander/planner/apartment_cleaner.hpp"
 #include "meander/world/floor_plan.hpp"
 
 namespace meander::eval {
@@ -40,6 +41,12 @@ void WriteCoverageCountMap(const occupancy::PortCoverage& cleaned, const std::st
 io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGrid2D& belief,
                       const std::vector<Pose2>& estimated_path, const std::vector<PathStretch>& true_path,
                       const CoverageDrawOptions& options = {});
+
+// One planner decision (`meander clean --decisions DIR`): the robot's occupancy and its belief of
+// what it cleaned over the true plan, the candidates' predicted parts (the best few, by score),
+// the chosen one bold with its transit path, and the estimated pose.
+io::Canvas DrawDecision(const world::FloorPlan& plan, const planner::DecisionSnapshot& decision,
+                        int candidates_shown, const CoverageDrawOptions& options = {});
 
 // Distinct colour of part k (cycled).
 io::Rgb PartColour(int part);

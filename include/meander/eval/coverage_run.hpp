@@ -61,6 +61,7 @@ struct CleaningRunResult {
 // progress: (status, coverage of the cleanable floor so far by the truth) every cycle.
 CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunConfig& config, uint64_t seed,
                               const HomingFactory& homing, const world::PanoramicRenderer* renderer,
-                              const std::function<void(const planner::CleanerStatus&, double)>& progress = {});
+                              const std::function<void(const planner::CleanerStatus&, double)>& progress = {},
+                              const std::function<void(const planner::DecisionSnapshot&)>& on_decision = {});
 
 }  // namespace meander::eval

@@ -42,7 +42,7 @@ enum class PartPhase { kStart, kLane, kTurnToSwitch, kSwitch, kTurnToLane, kDone
 const char* PhaseName(PartPhase phase);
 
 // Why a part ended.
-enum class PartEnd { kNone, kMaxLanes, kNoSpace, kBlocked, kCycleLimit };
+enum class PartEnd { kNone, kMaxLanes, kNoSpace, kBlocked, kCycleLimit, kCleaned };
 const char* PartEndName(PartEnd end);
 
 struct PartProgress {
@@ -109,6 +109,8 @@ class MeanderPart {
   void StartLane(const control::Lane& line);
   // Each returns true when it moved the robot this cycle, false after a mere phase change.
   bool DriveLane();
+  // The strip ahead on the lane is already cleaned (PartSpec::cleaned_share).
+  bool AheadCleaned(const Pose2& est) const;
   bool Turn();
   bool Switch();
   void AfterTurnToSwitch();

@@ -17,6 +17,12 @@ struct MeanderPartOptions {
   double turn_correction_distance = 0.1;
   bool corrections = true;         // false: odometry only, no range or homing corrections (§8.1, Fig. 10)
   int max_cycles = 100000;         // safety limit on control cycles per part
+  // With PartSpec::cleaned_share: a lane ends when at least cleaned_stop_share of the strip
+  // cleaned_lookahead ahead of the body's centre, cleaned_strip wide, is already cleaned. The strip
+  // is half the port: the neighbouring lanes' strips start a port half-width to either side.
+  double cleaned_lookahead = 0.3;  // [m]
+  double cleaned_strip = 0.15;     // [m]
+  double cleaned_stop_share = 0.8;
 
   template <class V>
   void Visit(V& v) {
@@ -31,6 +37,9 @@ struct MeanderPartOptions {
       "compass correction in turns/switches every this much wheel travel [m] (§4.1)");
     v("corrections", corrections, "apply range and homing corrections (false: pure odometry, §8.1)");
     v("max_cycles", max_cycles, 1, 100000000, "safety limit of control cycles per part");
+    v("cleaned_lookahead", cleaned_lookahead, 0.05, 5.0, "whole-apartment runs: strip ahead checked for cleaned floor [m] (0.3)");
+    v("cleaned_strip", cleaned_strip, 0.01, 2.0, "whole-apartment runs: width of that strip [m] (0.15, half the port)");
+    v("cleaned_stop_share", cleaned_stop_share, 0.0, 1.0, "whole-apartment runs: a lane ends when this share of the strip ahead is cleaned (0.8)");
   }
 };
 

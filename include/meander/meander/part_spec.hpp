@@ -3,6 +3,8 @@
 // ids, never the truth). The whole-apartment planner (§10.1) builds one of these for every part
 // it adds; the paper's experiment (§8) is one part along a wall from the dock.
 
+#include <Eigen/Core>
+#include <functional>
 #include <optional>
 
 #include "meander/topomap/map_node.hpp"
@@ -34,6 +36,12 @@ struct PartSpec {
   double nearby_landmark_radius = 0.0;
   // [m] lanes end after this length; 0 = no limit beyond snapshots, obstacles and the previous lane.
   double max_lane_length = 0.0;
+  // The robot's belief of what it has already cleaned (whole-apartment runs): the share [0, 1] of
+  // the floor already swept on the strip of the given width along the segment from a to b. A lane
+  // ends where the strip ahead is already cleaned, and the part ends when a lane would start on
+  // such floor — without it a part knows nothing of earlier parts and sweeps their floor again.
+  // Empty: no such belief (the paper's single part, §8).
+  std::function<double(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double width)> cleaned_share;
 };
 
 }  // namespace meander::meander

@@ -31,6 +31,8 @@ class PortCoverage {
   // Passes per cell (saturating at 65535).
   const std::vector<uint16_t>& passes() const { return passes_; }
   uint16_t PassesAt(const Eigen::Vector2d& p) const;
+  // Share [0, 1] of the strip of the given width [m] along the segment a-b that has >= 1 pass.
+  double CleanedShare(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double width) const;
   size_t CleanedCells() const { return cleaned_cells_; }    // cells with >= 1 pass
   size_t RepeatedCells() const { return repeated_cells_; }  // cells with >= 2 passes
   double CleanedArea() const { return CleanedCells() * geometry_.cell_area(); }  // [m^2]

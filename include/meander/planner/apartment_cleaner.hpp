@@ -31,6 +31,7 @@
 #include "meander/occupancy/port_coverage.hpp"
 #include "meander/planner/part_candidate_generator.hpp"
 #include "meander/planner/part_objective.hpp"
+#include "meander/planner/part_ranking.hpp"
 #include "meander/planner/path_follower.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/transit_planner.hpp"
@@ -56,10 +57,16 @@ struct ApartmentCleanerOptions {
   double min_part_gain = 0.05;        // [m^2] a part that cleaned less drops its start (no retry loops)
   double drop_radius = 0.15;          // [m] candidates starting this close to a dropped one are skipped
   double backoff = 0.05;              // [m] reverse this far after a bump before planning a transit
-  int extra_lanes = 2;                // a planned part may run this many lanes beyond its prediction
+  int extra_lanes = 100;              // a planned part may run this many lanes beyond its prediction (it stops at cleaned floor)
   // When no border candidate is worth a part, look for first lanes anywhere on known-free,
   // uncleaned floor (PartCandidateGenerator::GenerateFreeFloor) before going home.
   bool free_floor_fallback = true;
+  // Free-floor candidates compete with the border candidates at every decision (not only when
+  // no border candidate is worth a part).
+  bool free_floor_always = false;
+  // [m] transit margin used when nothing can be reached with transit.margin (a lane may end in a
+  // corner of known-free floor too tight for the full margin).
+  double tight_margin = -0.04;
   // A bump marks the contact on the body's rim as occupied in the occupancy map (table legs the
   // 8 beams miss would otherwise be planned through again and again). Off by default: measured on
   // the shipped plans (docs/RESULTS.md) it cuts collisions 5-10x but also coverage, because marks
@@ -90,11 +97,13 @@ struct ApartmentCleanerOptions {
     v("min_part_gain", min_part_gain, 0.0, 100.0, "a part cleaning less than this drops its start [m^2] (0.05)");
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
     v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
-    v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (2)");
+    v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (100: parts stop at floor already cleaned)");
     v("max_explorations", max_explorations, 0, 100000, "drives to the edge of the known-free floor when nothing is worth a part (30)");
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
     v("trail_home", trail_home, "when no transit home can be planned, drive the estimated path back to the dock (on)");
     v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (off: fewer collisions, less coverage)");
+    v("free_floor_always", free_floor_always, "free-floor candidates compete at every decision, not only as a fallback");
+    v("tight_margin", tight_margin, -0.15, 0.5, "transit margin when nothing is reachable with transit.margin [m] (-0.04)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -134,6 +143,19 @@ struct PartRecord {
   double belief_gain_m2 = 0.0;  // what the belief says it cleaned
 };
 
+// What the planner saw and chose at one decision, for a caller that wants to look (pictures of
+// each decision: `meander clean --decisions DIR`). Pointers are valid during the callback only.
+struct DecisionSnapshot {
+  int index = 0;                                  // decision number in the run
+  SimTime time = 0.0;                             // [s]
+  Pose2 estimate;                                 // where the robot believes it is
+  const occupancy::OccupancyGrid2D* belief = nullptr;
+  const occupancy::PortCoverage* cleaned = nullptr;
+  const std::vector<RankedCandidate>* ranked = nullptr;  // best first (the last generation asked)
+  const RankedCandidate* chosen = nullptr;        // nullptr: none
+  const std::vector<Eigen::Vector2d>* path = nullptr;  // the transit planned to it, or nullptr
+};
+
 struct DecisionRecord {
   double wall_seconds = 0.0;        // generation + ranking + OMPL for this decision
   double ompl_seconds = 0.0;
@@ -153,6 +175,9 @@ class ApartmentCleaner {
   ~ApartmentCleaner();
   ApartmentCleaner(const ApartmentCleaner&) = delete;
   ApartmentCleaner& operator=(const ApartmentCleaner&) = delete;
+
+  // Called after every planner decision (may be left empty).
+  void SetDecisionObserver(std::function<void(const DecisionSnapshot&)> observer) { observer_ = std::move(observer); }
 
   // Runs the whole cleaning; on_cycle (may be empty) after every control cycle.
   void Run(const std::function<void(const CleanerStatus&)>& on_cycle);
@@ -215,6 +240,7 @@ class ApartmentCleaner {
   int transit_bumps_ = 0;
   bool bumped_ = false;  // the last motion ended at the bumper
   CleanerStatus status_;
+  std::function<void(const DecisionSnapshot&)> observer_;
 };
 
 }  // namespace meander::planner
