@@ -1,3 +1,5 @@
+#include <cstdio>
+#include <cstdlib>
 #include "meander/meander/meander_part.hpp"
 
 #include <algorithm>
@@ -186,6 +188,7 @@ RangeScan MeanderPart::WallSideBeams(const RangeScan& scan) const {
 
 bool MeanderPart::AheadCleaned(const Pose2& est) const {
   if (!spec_.cleaned_share) return false;
+  if (progress_.lane == 0 && line_.Along(est.position()) < spec_.first_lane_cleaned_skip) return false;
   const Eigen::Vector2d dir = line_.direction();
   const Eigen::Vector2d a = est.position() + 0.05 * dir;
   return spec_.cleaned_share(a, a + options_.cleaned_lookahead * dir, options_.cleaned_strip) >=
@@ -355,15 +358,32 @@ bool MeanderPart::Turn() {
 void MeanderPart::AfterTurnToSwitch() {
   // Facing the side of the next lane: it fits when the body, one lane distance further, still
   // keeps side_clearance from whatever the front beams see.
-  if (FrontClearance(robot_.ReadRanges()) < options_.lane_distance + options_.side_clearance) {
-    Finish(PartEnd::kNoSpace);
-    return;
+  const double free = FrontClearance(robot_.ReadRanges());
+  double shift = options_.lane_distance;
+  if (free < options_.lane_distance + options_.side_clearance) {
+    if (progress_.lane == 0 && spec_.flip_side_when_blocked && !side_flipped_) {
+      // The planner guessed the side of further lanes on a map that had not seen this obstacle
+      // beside the first lane: step to the other side instead (once).
+      side_flipped_ = true;
+      side_ = side_ == Side::kLeft ? Side::kRight : Side::kLeft;
+      target_heading_ = WrapAngle(lanes_.front().line.angle + SideSign(side_) * kPi / 2);
+      progress_.phase = PartPhase::kTurnToSwitch;
+      return;
+    }
+    // A last lane closer than the lane distance cleans the strip along the wall that a full step
+    // cannot reach (whole-apartment runs; the paper's part ends here).
+    shift = free - options_.side_clearance;
+    if (!spec_.partial_last_lane || partial_done_ || shift < options_.min_partial_shift) {
+      Finish(PartEnd::kNoSpace);
+      return;
+    }
+    partial_done_ = true;
   }
   // Every lane is a parallel of lane 0 (not of the previous lane as driven), so that the ideal
   // geometry does not drift from lane to lane; only the belief can.
   const int next = progress_.lane + 1;
-  next_line_ = lanes_.front().line.Parallel(SideSign(side_) * next * options_.lane_distance, next % 2 == 1,
-                                            filter_.Estimate().position());
+  offset_ += shift;
+  next_line_ = lanes_.front().line.Parallel(SideSign(side_) * offset_, next % 2 == 1, filter_.Estimate().position());
   steering_.Reset();
   progress_.phase = PartPhase::kSwitch;
 }
@@ -391,6 +411,10 @@ bool MeanderPart::Switch() {
 }
 
 void MeanderPart::Finish(PartEnd why) {
+  if (std::getenv("MEANDER_TRACE")) {
+    const Pose2 e = filter_.Estimate();
+    std::fprintf(stderr, "[part %d] end %s lanes %zu lane_nodes %d phase %d at (%.2f,%.2f) limit %.2f front %.2f\n", spec_.part_id, PartEndName(why), lanes_.size(), progress_.lane_nodes, int(progress_.phase), e.x, e.y, lane_limit_, FrontClearance(robot_.ReadRanges()));
+  }
   ProcessPending(true);
   end_ = why;
   progress_.phase = PartPhase::kDone;

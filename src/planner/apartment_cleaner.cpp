@@ -115,10 +115,22 @@ std::vector<PlannerPart> ApartmentCleaner::PlannerParts() const {
 }
 
 bool ApartmentCleaner::Dropped(const PartCandidate& c) const {
-  for (const Pose2& d : dropped_)
-    if (d.DistanceTo(c.start) < config_.cleaner.drop_radius && std::abs(AngleDiff(d.theta, c.start.theta)) < 0.3)
-      return true;
-  return false;
+  // A start the robot could not reach from here is not tried again from here, and after
+  // max_drops failures (from anywhere) not at all; a part that ran and cleaned nothing counts
+  // as max_drops at once (issue 5: "an unreachable candidate is dropped, not retried forever").
+  const Eigen::Vector2d here = filter_.Estimate().position();
+  int strikes = 0;
+  for (const DroppedStart& d : dropped_) {
+    if (d.start.DistanceTo(c.start) >= config_.cleaner.drop_radius || std::abs(AngleDiff(d.start.theta, c.start.theta)) >= 0.3)
+      continue;
+    if ((d.from - here).norm() < config_.cleaner.retry_distance) return true;
+    strikes += d.strikes;
+  }
+  return strikes >= config_.cleaner.max_drops;
+}
+
+void ApartmentCleaner::Drop(const Pose2& start, int strikes) {
+  dropped_.push_back({start, filter_.Estimate().position(), strikes});
 }
 
 bool ApartmentCleaner::RunPart(const meander::PartSpec& spec, const std::function<void(const CleanerStatus&)>& on_cycle,
@@ -281,6 +293,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   first.part_id = 0;
   first.lane_angle = dock_.theta;
   first.guide = meander::FirstLaneGuide::kWall;
+  first.partial_last_lane = true;
   RunPart(first, on_cycle, PartRecord{}, 0);
 
   const TransitPlanner transit(config_.transit);
@@ -331,7 +344,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
             return;
           }
           ++decision.plans_failed;
-          dropped_.push_back(r.candidate.start);  // unreachable: dropped, not retried forever
+          Drop(r.candidate.start, 1);  // unreachable from here
         }
       };
       std::vector<PartCandidate> all = border_cands;
@@ -395,6 +408,21 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
         continue;
       }
     }
+    if (!chosen && stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
+      // Nothing reachable from here (a lane or a bump left the body in a corner of its own
+      // belief): back along the trail it drove, a metre, and decide again from there.
+      ++stuck_;
+      std::vector<Eigen::Vector2d> back = TrailHome();
+      double len = 0.0;
+      size_t n = 1;
+      for (; n < back.size() && len < 1.0; ++n) len += (back[n] - back[n - 1]).norm();
+      back.resize(n);
+      if (back.size() >= 2) {
+        status_.mode = CleanerMode::kTransit;
+        Follow(back, std::nullopt, on_cycle);
+        continue;
+      }
+    }
     if (!chosen) break;
 
     const PartCandidate cand = chosen->candidate;
@@ -409,7 +437,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       arrived = Follow(p2.path, cand.start.theta, on_cycle);
     }
     if (!arrived) {
-      dropped_.push_back(cand.start);
+      Drop(cand.start, 1);
       continue;
     }
     meander::PartSpec spec;
@@ -426,12 +454,27 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     spec.cleaned_share = [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double w) {
       return cleaned_->CleanedShare(a, b, w);
     };
+    {
+      // Where the first lane reaches floor not yet cleaned (the part's own check begins there).
+      const Eigen::Vector2d dir(std::cos(cand.start.theta), std::sin(cand.start.theta));
+      double skip = 0.0;
+      const double step = 0.05;
+      while (skip < cand.first_lane_length &&
+             cleaned_->CleanedShare(cand.start.position() + (skip + 0.05) * dir,
+                                    cand.start.position() + (skip + 0.05 + config_.part.cleaned_lookahead) * dir,
+                                    config_.part.cleaned_strip) >= config_.part.cleaned_stop_share)
+        skip += step;
+      spec.first_lane_cleaned_skip = skip;
+    }
+    spec.flip_side_when_blocked = true;
+    spec.partial_last_lane = true;
     const int max_lanes = int(cand.predicted_lanes.size()) + config_.cleaner.extra_lanes;
     PartRecord rec;
     rec.parent = cand.parent_part;
     rec.border = ToString(cand.border);
     rec.predicted_gain_m2 = cand.gain_m2;
-    if (!RunPart(spec, on_cycle, rec, max_lanes)) dropped_.push_back(cand.start);
+    if (!RunPart(spec, on_cycle, rec, max_lanes)) Drop(cand.start, config_.cleaner.max_drops);
+    stuck_ = 0;
   }
 
   // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").

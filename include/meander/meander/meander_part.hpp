@@ -142,6 +142,9 @@ class MeanderPart {
   std::vector<DrivenLane> lanes_;
   std::vector<Pose2> estimated_path_;
   Side side_ = Side::kLeft;            // where further lanes go
+  bool side_flipped_ = false;          // PartSpec::flip_side_when_blocked used
+  bool partial_done_ = false;          // the closer last lane (PartSpec::partial_last_lane) was started
+  double offset_ = 0.0;                // [m] of the current lane from lane 0, toward side_
   Side wall_side_ = Side::kRight;      // kWall guide: where the wall is
   localization::WallLine wall_;
   control::Lane line_;                 // current lane line

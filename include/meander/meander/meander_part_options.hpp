@@ -23,6 +23,8 @@ struct MeanderPartOptions {
   double cleaned_lookahead = 0.3;  // [m]
   double cleaned_strip = 0.15;     // [m]
   double cleaned_stop_share = 0.8;
+  // With PartSpec::partial_last_lane: the shortest step to a closer last lane [m].
+  double min_partial_shift = 0.08;
 
   template <class V>
   void Visit(V& v) {
@@ -39,6 +41,7 @@ struct MeanderPartOptions {
     v("max_cycles", max_cycles, 1, 100000000, "safety limit of control cycles per part");
     v("cleaned_lookahead", cleaned_lookahead, 0.05, 5.0, "whole-apartment runs: strip ahead checked for cleaned floor [m] (0.3)");
     v("cleaned_strip", cleaned_strip, 0.01, 2.0, "whole-apartment runs: width of that strip [m] (0.15, half the port)");
+    v("min_partial_shift", min_partial_shift, 0.0, 2.0, "whole-apartment runs: shortest step to a closer last lane beside an obstacle [m] (0.08)");
     v("cleaned_stop_share", cleaned_stop_share, 0.0, 1.0, "whole-apartment runs: a lane ends when this share of the strip ahead is cleaned (0.8)");
   }
 };

@@ -42,6 +42,15 @@ struct PartSpec {
   // such floor — without it a part knows nothing of earlier parts and sweeps their floor again.
   // Empty: no such belief (the paper's single part, §8).
   std::function<double(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double width)> cleaned_share;
+  // [m] lane 0 ignores cleaned floor for this far from its start: a first lane may begin on
+  // cleaned, known-free floor (where a transit can end) and run on into floor not yet cleaned.
+  double first_lane_cleaned_skip = 0.0;
+  // When the side of further lanes turns out blocked after the first lane, step to the other side
+  // (a planned part's side is a guess on a belief map that may not have seen the obstacle).
+  bool flip_side_when_blocked = false;
+  // When the next lane does not fit at the lane distance, a last lane as close as the obstacle
+  // allows (at least MeanderPartOptions::min_partial_shift): it cleans the strip along the wall.
+  bool partial_last_lane = false;
 };
 
 }  // namespace meander::meander

@@ -53,6 +53,9 @@ struct ApartmentCleanerOptions {
   double transit_correction_distance = 0.1;  // [m] a homing correction every D on transit (§3.3: D = 0.1)
   double transit_landmark_radius = 1.0;       // [m] landmarks for transit corrections within this
   int transit_landmark_sectors = 4;           // at most one per sector: constraints in different directions (§10.4)
+  int max_drops = 3;                  // a start that failed this often (from different places) is dropped for good
+  double retry_distance = 0.5;        // [m] a failed start is retried only from at least this far away
+  int max_stuck_backups = 5;          // backups along the trail when nothing is reachable, per part
   int max_replans = 2;                // a bumped transit is re-planned this often, then dropped
   double min_part_gain = 0.05;        // [m^2] a part that cleaned less drops its start (no retry loops)
   double drop_radius = 0.15;          // [m] candidates starting this close to a dropped one are skipped
@@ -93,6 +96,9 @@ struct ApartmentCleanerOptions {
     v("transit_correction_distance", transit_correction_distance, 0.01, 10.0, "homing correction spacing on transit [m] (§3.3: 0.1)");
     v("transit_landmark_radius", transit_landmark_radius, 0.1, 10.0, "landmark search radius on transit [m] (1.0)");
     v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
+    v("max_drops", max_drops, 1, 1000, "failures after which a candidate start is dropped for good (3)");
+    v("retry_distance", retry_distance, 0.0, 10.0, "a failed start is retried only from this far away [m] (0.5)");
+    v("max_stuck_backups", max_stuck_backups, 0, 1000, "backups along the trail when nothing is reachable, per part (5)");
     v("max_replans", max_replans, 0, 100, "re-plans of a bumped transit before the candidate is dropped (2)");
     v("min_part_gain", min_part_gain, 0.0, 100.0, "a part cleaning less than this drops its start [m^2] (0.05)");
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
@@ -229,7 +235,14 @@ class ApartmentCleaner {
   std::vector<Pose2> estimated_path_;
   std::vector<PartRecord> parts_;
   std::vector<DecisionRecord> decisions_;
-  std::vector<Pose2> dropped_;
+  struct DroppedStart {
+    Pose2 start;           // the candidate's start
+    Eigen::Vector2d from;  // where the robot was when it failed
+    int strikes = 1;
+  };
+  void Drop(const Pose2& start, int strikes);
+  std::vector<DroppedStart> dropped_;
+  int stuck_ = 0;  // trail backups since the last part
   std::vector<Eigen::Vector2d> explored_;  // exploration goals so far
   int explorations_ = 0;
   Pose2 dock_;
