@@ -151,7 +151,7 @@ io::Canvas DrawDecision(const world::FloorPlan& plan, const planner::DecisionSna
                   d.index, d.time, d.ranked->size(), planner::ToString(d.chosen->candidate.border),
                   d.chosen->candidate.gain_m2, d.chosen->transit_estimate);
   } else {
-    std::snprintf(buf, sizeof buf, "decision %d at %.0f s: %zu ranked, none chosen", d.index, d.time, d.ranked->size());
+    std::snprintf(buf, sizeof buf, "decision %d at %.0f s: %zu ranked, none chosen (%.2f m2 cleaned)", d.index, d.time, d.ranked->size(), d.cleaned->CleanedArea());
   }
   canvas.TextPx(8, 18, buf, {20, 20, 20}, 0.5, 1);
   return std::move(pc.canvas);

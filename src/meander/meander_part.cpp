@@ -1,5 +1,3 @@
-#include <cstdio>
-#include <cstdlib>
 #include "meander/meander/meander_part.hpp"
 
 #include <algorithm>
@@ -411,10 +409,6 @@ bool MeanderPart::Switch() {
 }
 
 void MeanderPart::Finish(PartEnd why) {
-  if (std::getenv("MEANDER_TRACE")) {
-    const Pose2 e = filter_.Estimate();
-    std::fprintf(stderr, "[part %d] end %s lanes %zu lane_nodes %d phase %d at (%.2f,%.2f) limit %.2f front %.2f\n", spec_.part_id, PartEndName(why), lanes_.size(), progress_.lane_nodes, int(progress_.phase), e.x, e.y, lane_limit_, FrontClearance(robot_.ReadRanges()));
-  }
   ProcessPending(true);
   end_ = why;
   progress_.phase = PartPhase::kDone;

@@ -44,6 +44,7 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
       rng_(Rng::ForPurpose(seed, "planner")), occupancy_(config.occupancy) {
   config_.part.max_snapshots = config.cleaner.lane_snapshots;
   config_.part.max_lanes = config.cleaner.part_lanes;
+  config_.part.front_stop = config.cleaner.front_stop;
   config_.candidates.lane_distance = config_.part.lane_distance;
   dock_ = filter_.Estimate();
   occupancy::GridGeometry g;
@@ -445,6 +446,11 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     spec.lane_angle = cand.start.theta;
     spec.next_side = cand.side > 0 ? meander::Side::kLeft : meander::Side::kRight;
     spec.guide = meander::FirstLaneGuide::kMapNodes;
+    if (cand.border == BorderKind::kAlongWall && config_.cleaner.wall_lanes) {
+      // Along a wall: the range sensors keep the first lane straight (§3.4), as on part 0.
+      spec.guide = meander::FirstLaneGuide::kWall;
+      spec.wall_side = cand.side > 0 ? meander::Side::kRight : meander::Side::kLeft;
+    }
     if (cand.border_lane_id) spec.border_lane = topomap::LaneKey{cand.parent_part, *cand.border_lane_id};
     spec.nearby_landmark_radius = config_.cleaner.transit_landmark_radius;  // used only without a border lane
     // The part the planner chose, not a different one: its lanes are never longer than the first

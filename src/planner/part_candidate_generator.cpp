@@ -58,6 +58,9 @@ struct BorderGroup {
   int forward = +1;
   // Free-floor groups: a frontier line that need not stay near nodes.
   bool free_floor = false;
+  // Wall groups (free-floor lines close to a wall): the lane must lie over known-free floor, for
+  // the predictor's clearance from occupied cells is too conservative this close to the wall.
+  bool wall = false;
 };
 
 }  // namespace
@@ -70,6 +73,7 @@ const char* ToString(BorderKind k) {
     case BorderKind::kLaneEnds: return "lane_ends";
     case BorderKind::kNodeFrontier: return "node_frontier";
     case BorderKind::kFreeFloor: return "free_floor";
+    case BorderKind::kAlongWall: return "along_wall";
   }
   return "?";
 }
@@ -247,6 +251,48 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
         }
       }
   }
+  if (o.wall_candidates) {
+    // First lanes along walls the robot has seen (§4.1: the first lane of a part runs along a
+    // wall), as close as the body keeps lane_margin from it: they clean the strip along the wall
+    // that lanes ending a front stop before it, or stepping a lane distance beside it, leave.
+    // The line is through a known-free point whose body almost touches an occupied cell; lanes
+    // step away from the wall.
+    const Eigen::Vector2d u = part_axes.empty() ? Eigen::Vector2d(1.0, 0.0) : part_axes.front().first;
+    const Eigen::Vector2d walls[4] = {u, -u, Left(u), -Left(u)};
+    // Every cell is a seed: the band of lines close enough to a wall (wall_gap) is about a cell wide.
+    const int stride = 1;
+    const double reach = radius + o.lane_margin + o.wall_gap;
+    std::vector<std::tuple<int, long, long>> taken;
+    for (int r = 0; r < g.height; r += stride)
+      for (int cc = 0; cc < g.width; cc += stride) {
+        if (belief.cells[g.Index(cc, r)] != CellState::kFree) continue;
+        const Eigen::Vector2d p = g.CellCenter(cc, r);
+        if (!checker.IsValidExact(p, o.lane_margin) || view.cleaned->PassesAt(p) > 0) continue;
+        for (int di = 0; di < 4; ++di) {
+          const Eigen::Vector2d w = walls[di];
+          bool wall = false;
+          for (double s2 = radius; s2 <= reach + 1e-9 && !wall; s2 += step) wall = belief.AtPoint(p + s2 * w) == CellState::kOccupied;
+          if (!wall) continue;
+          const Eigen::Vector2d ow = -w, d = Left(ow);
+          const double off = p.dot(ow), t0 = p.dot(d);
+          auto fits = [&](double t) { return checker.IsValidExact(off * ow + t * d, o.lane_margin); };
+          double lo = t0, hi = t0;
+          while (hi - lo < 50.0 && fits(lo - step)) lo -= step;
+          while (hi - lo < 50.0 && fits(hi + step)) hi += step;
+          if (hi - lo < o.min_lane_length - 1e-9) continue;
+          const std::tuple<int, long, long> key{di, std::lround(off / g.resolution), std::lround(lo / step)};
+          if (std::find(taken.begin(), taken.end(), key) != taken.end()) continue;
+          taken.push_back(key);
+          BorderGroup grp{BorderKind::kAlongWall, ow, {}, std::nullopt, -1};
+          grp.frontier = grp.free_floor = grp.wall = true;
+          grp.offset = off;
+          grp.t_lo = lo;
+          grp.t_hi = hi;
+          groups.push_back(grp);
+        }
+      }
+    if (node_dist.empty()) node_dist.assign(g.size(), std::numeric_limits<float>::infinity());
+  }
   auto near_nodes = [&](const Eigen::Vector2d& p) {
     int c = 0, r = 0;
     g.CellOf(p.x(), p.y(), &c, &r);
@@ -292,7 +338,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
         const double t0 = 0.5 * (grp.t_lo + grp.t_hi);
         auto good = [&](double t) {
           return checker.IsValidExact(at(c, t), o.lane_margin) &&
-                 (grp.free_floor ? may_drive(at(c, t)) : near_nodes(at(c, t)));
+                 (grp.wall || (grp.free_floor ? may_drive(at(c, t)) : near_nodes(at(c, t))));
         };
         t_lo = t_hi = t0;
         while (t_lo - step >= grp.t_lo && good(t_lo - step)) t_lo -= step;
@@ -303,8 +349,8 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
           // what is there), at most max_doorway_lane beyond it.
           known_lo = t_lo;
           known_hi = t_hi;
-          while (t_hi - known_hi < o.max_doorway_lane && may_drive(at(c, t_hi + step))) t_hi += step;
-          while (known_lo - t_lo < o.max_doorway_lane && may_drive(at(c, t_lo - step))) t_lo -= step;
+          while (!grp.wall && t_hi - known_hi < o.max_doorway_lane && may_drive(at(c, t_hi + step))) t_hi += step;
+          while (!grp.wall && known_lo - t_lo < o.max_doorway_lane && may_drive(at(c, t_lo - step))) t_lo -= step;
         }
       }
       // Stretches of the first lane where the body fits over known-free cells.

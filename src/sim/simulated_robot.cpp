@@ -35,7 +35,10 @@ WheelOdometry SimulatedRobot::Step(const control::WheelCommand& command) {
   }
   now_ += dt;
   path_.push_back(pose_);
-  // The robot side is told what it commanded (§5.2), not what happened.
+  // The robot side is told what it commanded (§5.2), not what happened. A bumper contact stops
+  // the motors before the body moves into the obstacle: the command became zero, and so is the
+  // odometry of that cycle (the robot knows it was stopped: Bumped()).
+  if (bumped_) return {now_, 0.0, 0.0};
   return {now_, command.v_left * dt, command.v_right * dt};
 }
 

@@ -18,6 +18,13 @@ using testing::MakeBelief;
 
 constexpr double kRadius = 0.165;
 
+// The defaults without wall candidates (they have a test of their own).
+PartCandidateOptions NoWallCandidates() {
+  PartCandidateOptions o;
+  o.wall_candidates = false;
+  return o;
+}
+
 // A part of meander lanes at y = y0, y0 + 0.3, ... from x0 to x1, driven back and forth, nodes
 // every 0.1 m; its port coverage (estimated = true here) goes into `cleaned`.
 PlannerPart MakePart(int part_id, double x0, double x1, double y0, int lanes, occupancy::PortCoverage& cleaned,
@@ -69,6 +76,7 @@ Scene RoomWithOnePart() {
 TEST(PartCandidateGenerator, RoomWithOneCleanedPartYieldsACandidateAlongEachUncleanedBorder) {
   const Scene s = RoomWithOnePart();
   PartCandidateOptions o;
+  o.wall_candidates = false;  // tested on their own below
   o.frontier_candidates = false;  // the four straight borders only
   const auto cands = PartCandidateGenerator(o).Generate(s.view);
   std::map<BorderKind, std::vector<PartCandidate>> by_border;
@@ -132,9 +140,10 @@ TEST(PartCandidateGenerator, AnIrregularPartOfShortLanesStillYieldsFrontierCandi
   s.view.checker = s.checker.get();
   s.view.cleaned = s.cleaned.get();
   PartCandidateOptions o;
+  o.wall_candidates = false;  // tested on their own below
   o.frontier_candidates = false;
   EXPECT_TRUE(PartCandidateGenerator(o).Generate(s.view).empty());
-  const auto cands = PartCandidateGenerator().Generate(s.view);
+  const auto cands = PartCandidateGenerator(NoWallCandidates()).Generate(s.view);
   ASSERT_FALSE(cands.empty());
   for (const auto& c : cands) {
     EXPECT_EQ(c.border, BorderKind::kNodeFrontier);
@@ -151,7 +160,7 @@ TEST(PartCandidateGenerator, PredictedLanesAreNeverLongerThanTheLaneBefore) {
   testing::SetRect(s.belief, {3.5, 3.2}, {4.2, 3.6}, CellState::kOccupied);
   s.checker = std::make_unique<FootprintChecker>(s.belief, kRadius);
   s.view.checker = s.checker.get();
-  const auto cands = PartCandidateGenerator().Generate(s.view);
+  const auto cands = PartCandidateGenerator(NoWallCandidates()).Generate(s.view);
   ASSERT_FALSE(cands.empty());
   for (const auto& c : cands) {
     for (size_t k = 1; k < c.predicted_lanes.size(); ++k) {
@@ -176,7 +185,7 @@ TEST(PartCandidateGenerator, BordersAgainstWallsGiveNoCandidate) {
   s.view.belief = &s.belief;
   s.view.checker = s.checker.get();
   s.view.cleaned = s.cleaned.get();
-  const auto cands = PartCandidateGenerator().Generate(s.view);
+  const auto cands = PartCandidateGenerator(NoWallCandidates()).Generate(s.view);
   EXPECT_TRUE(cands.empty()) << cands.size() << " candidates, first " << (cands.empty() ? PartCandidate{} : cands[0]);
   const TransitCostMap costs(*s.checker, {2.8, 1.7}, 0.04);
   EXPECT_TRUE(RankCandidates(cands, costs, AreaVsTransitObjective()).empty());
@@ -199,6 +208,7 @@ TEST(PartCandidateGenerator, FreeFloorCandidatesReachFloorNoBorderCandidateReach
   s.view.cleaned = s.cleaned.get();
   PartCandidateOptions o;
   o.doorway_candidates = false;
+  o.wall_candidates = false;  // free-floor candidates only (wall candidates: their own test)
   const PartCandidateGenerator gen(o);
   const TransitCostMap costs(*s.checker, {0.6, 0.5}, 0.04);
   EXPECT_TRUE(RankCandidates(gen.Generate(s.view), costs, AreaVsTransitObjective()).empty());
@@ -218,15 +228,55 @@ TEST(PartCandidateGenerator, FreeFloorCandidatesReachFloorNoBorderCandidateReach
   EXPECT_FALSE(RankCandidates(free, costs, AreaVsTransitObjective()).empty());
   // Everything cleaned: nothing worth a part is left (the run can end).
   for (double y = 0.15; y < 4.0; y += 0.1) {
-    for (double x = 0.15; x < 6.0; x += 0.05) s.cleaned->AddPose({x, y, 0.0});
+    for (double x = 0.0; x < 6.0; x += 0.05) s.cleaned->AddPose({x, y, 0.0});
     s.cleaned->Break();
   }
   EXPECT_TRUE(RankCandidates(gen.GenerateFreeFloor(s.view), costs, AreaVsTransitObjective()).empty());
 }
 
+TEST(PartCandidateGenerator, WallCandidatesRunAlongEachUncleanedWallCloseToIt) {
+  Scene s = RoomWithOnePart();
+  PartCandidateOptions o;
+  o.frontier_candidates = false;
+  const auto cands = PartCandidateGenerator(o).GenerateFreeFloor(s.view);
+  // Which of the room's four walls (x = 0, x = 6, y = 0, y = 4) got a candidate along it.
+  std::map<int, int> walls;
+  for (const auto& c : cands) {
+    if (c.border != BorderKind::kAlongWall) continue;
+    const Eigen::Vector2d p = c.start.position();
+    const double gaps[4] = {p.x(), 6.0 - p.x(), p.y(), 4.0 - p.y()};
+    // The wall it runs along: of the two parallel to its heading, the nearer.
+    const bool along_y = std::abs(std::cos(c.start.theta)) < 1e-9;
+    ASSERT_TRUE(along_y || std::abs(std::sin(c.start.theta)) < 1e-9) << c;
+    const int w = along_y ? (gaps[0] < gaps[1] ? 0 : 1) : (gaps[2] < gaps[3] ? 2 : 3);
+    // The body within lane_margin + wall_gap (+ a cell) of the wall.
+    EXPECT_LE(gaps[w] - kRadius, o.lane_margin + o.wall_gap + 0.05 + 1e-9) << c;
+    EXPECT_GE(gaps[w] - kRadius, o.lane_margin - 1e-9) << c;
+    // Further lanes step away from the wall: the second predicted lane is further from it.
+    if (c.predicted_lanes.size() >= 2) {
+      const Eigen::Vector2d q = c.predicted_lanes[1].first;
+      const double g2[4] = {q.x(), 6.0 - q.x(), q.y(), 4.0 - q.y()};
+      EXPECT_GT(g2[w], gaps[w]) << c;
+    }
+    const Eigen::Vector2d left(-std::sin(c.start.theta), std::cos(c.start.theta));
+    const Eigen::Vector2d away = w == 0 ? Eigen::Vector2d(1, 0) : w == 1 ? Eigen::Vector2d(-1, 0) : w == 2 ? Eigen::Vector2d(0, 1) : Eigen::Vector2d(0, -1);
+    EXPECT_GT(c.side * left.dot(away), 0.0) << c;  // the side of further lanes is away from the wall
+    EXPECT_GT(c.gain_m2, 0.0) << c;
+    ++walls[w];
+  }
+  EXPECT_EQ(walls.size(), 4u);
+  // A wall whose strip is already cleaned gets none: clean along y = 0.2 (the port reaches the wall).
+  for (double x = 0.2; x < 5.8; x += 0.02) s.cleaned->AddPose({x, 0.2, 0.0});
+  s.cleaned->Break();
+  for (const auto& c : PartCandidateGenerator(o).GenerateFreeFloor(s.view))
+    if (c.border == BorderKind::kAlongWall && std::abs(std::sin(c.start.theta)) < 1e-9) {
+      EXPECT_GT(c.start.y, 0.4) << c;  // none along the y = 0 wall
+    }
+}
+
 TEST(PartRanking, NearerOfEqualCandidatesWinsAndSmallGainsAreDropped) {
   const Scene s = RoomWithOnePart();
-  const auto cands = PartCandidateGenerator().Generate(s.view);
+  const auto cands = PartCandidateGenerator(NoWallCandidates()).Generate(s.view);
   // The robot stands at the end of the part's last lane (x = 1.5, y = 2.25).
   const TransitCostMap costs(*s.checker, {1.5, 2.25}, 0.04);
   const auto ranked = RankCandidates(cands, costs, AreaVsTransitObjective());

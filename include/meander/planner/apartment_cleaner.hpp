@@ -41,9 +41,12 @@
 namespace meander::planner {
 
 struct ApartmentCleanerOptions {
-  int max_parts = 80;                 // safety limit on meander parts
+  int max_parts = 300;                // safety limit on meander parts
   double max_sim_time = 6 * 3600.0;   // [s] safety limit of simulated time
   int lane_snapshots = 200;           // max snapshots per lane in a clean run (the §8.2 experiment: 20)
+  // [m] a lane ends when the obstacle ahead is this close to the front (the part option's §8.3
+  // value of 0.3 leaves a strip of about 0.3 m uncleaned before every wall a lane runs toward).
+  double front_stop = 0.05;
   int part_lanes = 100;               // max lanes per part in a clean run (the §8.2 experiment: 14)
   double port_width = 0.3;            // [m] suction port for the belief of what was cleaned (DESIGN.md §5)
   double belief_extent = 25.0;        // [m] the belief maps cover +-this around the dock
@@ -67,6 +70,9 @@ struct ApartmentCleanerOptions {
   // Free-floor candidates compete with the border candidates at every decision (not only when
   // no border candidate is worth a part).
   bool free_floor_always = false;
+  // A first lane along a wall (BorderKind::kAlongWall) is corrected by the range sensors against
+  // that wall (§3.4), like part 0's; off: by homing against nearby nodes.
+  bool wall_lanes = true;
   // [m] transit margin used when nothing can be reached with transit.margin (a lane may end in a
   // corner of known-free floor too tight for the full margin).
   double tight_margin = -0.04;
@@ -84,9 +90,10 @@ struct ApartmentCleanerOptions {
 
   template <class V>
   void Visit(V& v) {
-    v("max_parts", max_parts, 1, 100000, "safety limit on meander parts per run (80)");
+    v("max_parts", max_parts, 1, 100000, "safety limit on meander parts per run (300)");
     v("max_sim_time", max_sim_time, 1.0, 1e7, "safety limit of simulated time [s] (6 h)");
     v("lane_snapshots", lane_snapshots, 2, 100000, "max snapshots per lane in a clean run (200; the §8.2 experiment: 20)");
+    v("front_stop", front_stop, 0.0, 2.0, "lanes end this close to the obstacle ahead in a clean run [m] (0.05; §8.3's part: 0.3)");
     v("part_lanes", part_lanes, 1, 100000, "max lanes per part in a clean run (100; §8.2: 14)");
     v("port_width", port_width, 0.05, 2.0, "suction port width for the belief of what was cleaned [m] (DESIGN.md §5: 0.3)");
     v("belief_extent", belief_extent, 2.0, 500.0, "belief maps cover +- this around the dock [m] (25)");
@@ -108,6 +115,7 @@ struct ApartmentCleanerOptions {
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
     v("trail_home", trail_home, "when no transit home can be planned, drive the estimated path back to the dock (on)");
     v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (off: fewer collisions, less coverage)");
+    v("wall_lanes", wall_lanes, "first lanes along walls use range-sensor correction against the wall (on)");
     v("free_floor_always", free_floor_always, "free-floor candidates compete at every decision, not only as a fallback");
     v("tight_margin", tight_margin, -0.15, 0.5, "transit margin when nothing is reachable with transit.margin [m] (-0.04)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");

@@ -36,6 +36,7 @@ enum class BorderKind {
   kLaneEnds,         // across, past the ends with the larger lane coordinate
   kNodeFrontier,     // a lane distance from some nodes, across one of the part's axes (irregular parts)
   kFreeFloor,        // anywhere on known-free, uncleaned floor (when no border candidate is worth a part)
+  kAlongWall,        // along a wall of the belief map, the body close to it (§4.1), lanes stepping away
 };
 const char* ToString(BorderKind k);
 

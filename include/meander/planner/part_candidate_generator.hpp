@@ -46,6 +46,9 @@ struct PartCandidateOptions {
   // candidate is worth a part, so that a tiny first part beside furniture does not end the run
   // while reachable floor remains (issue 5).
   double free_floor_spacing = 0.3;  // [m]
+  // First lanes along walls seen occupied, the body within wall_gap of them (beyond lane_margin).
+  bool wall_candidates = true;
+  double wall_gap = 0.06;  // [m]
 
 
   template <class V>
@@ -62,6 +65,8 @@ struct PartCandidateOptions {
     v("frontier_candidates", frontier_candidates, "also propose first lanes a lane distance from single nodes");
     v("doorway_candidates", doorway_candidates, "also first lanes straight away from a node, e.g. through doors (on)");
     v("max_doorway_lane", max_doorway_lane, 0.3, 50.0, "longest first lane started straight away from a node, e.g. through a door [m] (3)");
+    v("wall_candidates", wall_candidates, "also first lanes along walls of the belief map, close to them (on)");
+    v("wall_gap", wall_gap, 0.0, 1.0, "a wall candidate's body is within this of the wall, beyond lane_margin [m] (0.06)");
     v("free_floor_spacing", free_floor_spacing, 0.05, 5.0, "lattice spacing of free-floor candidate seeds [m] (0.3)");
   }
 };
