@@ -107,6 +107,12 @@ void MeanderPart::Begin() {
     wall_.direction = first.direction();
     wall_.point = est.position() + SideSign(wall_side_) * (std::isfinite(d) ? d : 1e6) * first.left_normal();
     if (!std::isfinite(d)) spec_.guide = FirstLaneGuide::kMapNodes;  // no wall in sight: odometry only
+    if (std::isfinite(d) && spec_.wall_clearance > 0.0) {
+      // Hold the body wall_clearance from the wall the side beams see (whole-apartment runs: the
+      // strip along the wall is cleaned only this close), shifting the lane by at most 0.15 m.
+      const double shift = std::clamp(d - (geometry_.radius() + spec_.wall_clearance), -0.15, 0.15);
+      first.start += SideSign(wall_side_) * shift * first.left_normal();
+    }
   }
   StartLane(first);
 }
@@ -370,7 +376,7 @@ void MeanderPart::AfterTurnToSwitch() {
     }
     // A last lane closer than the lane distance cleans the strip along the wall that a full step
     // cannot reach (whole-apartment runs; the paper's part ends here).
-    shift = free - options_.side_clearance;
+    shift = free - (spec_.wall_clearance > 0.0 ? spec_.wall_clearance : options_.side_clearance);
     if (!spec_.partial_last_lane || partial_done_ || shift < options_.min_partial_shift) {
       Finish(PartEnd::kNoSpace);
       return;

@@ -295,6 +295,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   first.lane_angle = dock_.theta;
   first.guide = meander::FirstLaneGuide::kWall;
   first.partial_last_lane = true;
+  first.wall_clearance = config_.cleaner.wall_clearance;
   RunPart(first, on_cycle, PartRecord{}, 0);
 
   const TransitPlanner transit(config_.transit);
@@ -474,6 +475,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     }
     spec.flip_side_when_blocked = true;
     spec.partial_last_lane = true;
+    spec.wall_clearance = config_.cleaner.wall_clearance;
     const int max_lanes = int(cand.predicted_lanes.size()) + config_.cleaner.extra_lanes;
     PartRecord rec;
     rec.parent = cand.parent_part;

@@ -267,9 +267,12 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
       for (int cc = 0; cc < g.width; cc += stride) {
         if (belief.cells[g.Index(cc, r)] != CellState::kFree) continue;
         const Eigen::Vector2d p = g.CellCenter(cc, r);
-        if (!checker.IsValidExact(p, o.lane_margin) || view.cleaned->PassesAt(p) > 0) continue;
+        if (!checker.IsValidExact(p, o.lane_margin)) continue;
         for (int di = 0; di < 4; ++di) {
           const Eigen::Vector2d w = walls[di];
+          // The lane's centre may lie on cleaned floor; what matters is the strip between it
+          // and the wall, under the port's outer half.
+          if (view.cleaned->PassesAt(p + 0.5 * o.port_width * w) > 0) continue;
           bool wall = false;
           for (double s2 = radius; s2 <= reach + 1e-9 && !wall; s2 += step) wall = belief.AtPoint(p + s2 * w) == CellState::kOccupied;
           if (!wall) continue;

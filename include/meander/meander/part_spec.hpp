@@ -51,6 +51,10 @@ struct PartSpec {
   // When the next lane does not fit at the lane distance, a last lane as close as the obstacle
   // allows (at least MeanderPartOptions::min_partial_shift): it cleans the strip along the wall.
   bool partial_last_lane = false;
+  // [m] > 0: a kWall first lane holds the body this far from the wall its side beams see, and the
+  // closer last lane keeps this from the obstacle beside it (whole-apartment runs). 0: the paper's
+  // part, lane 0 where it starts, further lanes side_clearance from obstacles.
+  double wall_clearance = 0.0;
 };
 
 }  // namespace meander::meander

@@ -47,6 +47,9 @@ struct ApartmentCleanerOptions {
   // [m] a lane ends when the obstacle ahead is this close to the front (the part option's §8.3
   // value of 0.3 leaves a strip of about 0.3 m uncleaned before every wall a lane runs toward).
   double front_stop = 0.05;
+  // [m] lanes along walls hold the body this far from the wall (side beams), closer last lanes keep
+  // this from the obstacle beside them: the port reaches the floor along walls only this close.
+  double wall_clearance = 0.03;
   int part_lanes = 100;               // max lanes per part in a clean run (the §8.2 experiment: 14)
   double port_width = 0.3;            // [m] suction port for the belief of what was cleaned (DESIGN.md §5)
   double belief_extent = 25.0;        // [m] the belief maps cover +-this around the dock
@@ -94,6 +97,7 @@ struct ApartmentCleanerOptions {
     v("max_sim_time", max_sim_time, 1.0, 1e7, "safety limit of simulated time [s] (6 h)");
     v("lane_snapshots", lane_snapshots, 2, 100000, "max snapshots per lane in a clean run (200; the §8.2 experiment: 20)");
     v("front_stop", front_stop, 0.0, 2.0, "lanes end this close to the obstacle ahead in a clean run [m] (0.05; §8.3's part: 0.3)");
+    v("wall_clearance", wall_clearance, 0.0, 0.5, "body clearance of lanes along walls and of closer last lanes [m] (0.03; 0 = the paper's part)");
     v("part_lanes", part_lanes, 1, 100000, "max lanes per part in a clean run (100; §8.2: 14)");
     v("port_width", port_width, 0.05, 2.0, "suction port width for the belief of what was cleaned [m] (DESIGN.md §5: 0.3)");
     v("belief_extent", belief_extent, 2.0, 500.0, "belief maps cover +- this around the dock [m] (25)");

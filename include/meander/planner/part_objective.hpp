@@ -25,14 +25,14 @@ struct AreaVsTransitOptions {
   // the same speed one metre of transit could have cleaned w_port x 1 m (DESIGN.md §5: 0.3).
   double transit_weight = 0.3;
   // [m^2] a candidate gaining less is not worth a part; the run ends when none is (issue 5: "a set
-  // minimum area"). 0.1 m^2 is a 0.3 m port along 0.33 m: the strips along walls and beside
-  // furniture that are left after the big parts are mostly this small.
-  double min_gain = 0.1;
+  // minimum area"). The strips along walls and beside furniture that are left after the big
+  // parts are mostly this small: 0.05 m^2 is 1 m of a 5 cm strip.
+  double min_gain = 0.05;
 
   template <class V>
   void Visit(V& v) {
     v("transit_weight", transit_weight, 0.0, 100.0, "cleaned-area cost of 1 m of transit [m^2/m] (port width 0.3)");
-    v("min_gain", min_gain, 0.0, 1000.0, "smallest uncleaned area worth a new part [m^2] (0.1)");
+    v("min_gain", min_gain, 0.0, 1000.0, "smallest uncleaned area worth a new part [m^2] (0.05)");
   }
 };
 
