@@ -80,6 +80,14 @@ void ApartmentCleaner::AbsorbNewNodes() {
 }
 
 void ApartmentCleaner::Cycle(const std::function<void(const CleanerStatus&)>& on_cycle) {
+  if (robot_.Bumped() && config_.cleaner.contacts_in_candidates) {
+    // Where the bumper fired (the rim ahead: parts and transits drive forward, and a leg hit
+    // off-centre is somewhere within +-25 degrees of it): remembered for the candidates only.
+    const Pose2 est = filter_.Estimate();
+    const double r = config_.robot.radius() + 0.5 * config_.cleaner.belief_resolution;
+    for (double db : {0.0, DegToRad(25.0), -DegToRad(25.0)})
+      contacts_.push_back(est.position() + r * Eigen::Vector2d(std::cos(est.theta + db), std::sin(est.theta + db)));
+  }
   NoteEstimate();
   AbsorbNewNodes();
   status_.time = robot_.Now();
@@ -317,9 +325,19 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     DecisionRecord decision;
     const occupancy::OccupancyGrid2D grid = BeliefGrid();
     const FootprintChecker checker(grid, config_.robot.radius());
+    // The candidates see the bumper contacts as obstacles (lanes are not proposed through a leg
+    // the beams missed again and again); transit paths do not, for a contact marked at a drifted
+    // estimate would close a passage that is really open.
+    occupancy::OccupancyGrid2D cand_grid = grid;
+    for (const Eigen::Vector2d& p : contacts_) {
+      int c = 0, r = 0;
+      cand_grid.geometry.CellOf(p.x(), p.y(), &c, &r);
+      if (cand_grid.geometry.Contains(c, r)) cand_grid.cells[cand_grid.geometry.Index(c, r)] = occupancy::CellState::kOccupied;
+    }
+    const FootprintChecker cand_checker(cand_grid, config_.robot.radius());
     PlanningView view;
-    view.belief = &grid;
-    view.checker = &checker;
+    view.belief = &cand_grid;
+    view.checker = &cand_checker;
     view.cleaned = cleaned_.get();
     view.parts = PlannerParts();
     std::vector<PartCandidate> cands = generator.Generate(view);
@@ -412,12 +430,14 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     }
     if (!chosen && stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
       // Nothing reachable from here (a lane or a bump left the body in a corner of its own
-      // belief): back along the trail it drove, a metre, and decide again from there.
+      // belief, under a table, say): back along the trail it drove, 1 m, then 2, 4, ... (at last
+      // to the dock), and decide again from there.
+      const double backup = std::ldexp(1.0, stuck_);
       ++stuck_;
       std::vector<Eigen::Vector2d> back = TrailHome();
       double len = 0.0;
       size_t n = 1;
-      for (; n < back.size() && len < 1.0; ++n) len += (back[n] - back[n - 1]).norm();
+      for (; n < back.size() && len < backup; ++n) len += (back[n] - back[n - 1]).norm();
       back.resize(n);
       if (back.size() >= 2) {
         status_.mode = CleanerMode::kTransit;
@@ -429,10 +449,18 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 
     const PartCandidate cand = chosen->candidate;
     status_.mode = CleanerMode::kTransit;
+    const size_t contacts_before = contacts_.size();
     bool arrived = Follow(plan.path, cand.start.theta, on_cycle);
     for (int replan = 0; !arrived && replan < config_.cleaner.max_replans && !OutOfTime(); ++replan) {
       if (bumped_) BackOff(on_cycle);
-      const occupancy::OccupancyGrid2D g2 = BeliefGrid();
+      // The re-plan goes around what this transit bumped into (marked at the estimate of a few
+      // seconds ago, so well placed); older contacts stay out of transit planning.
+      occupancy::OccupancyGrid2D g2 = BeliefGrid();
+      for (size_t k = contacts_before; k < contacts_.size(); ++k) {
+        int c = 0, r = 0;
+        g2.geometry.CellOf(contacts_[k].x(), contacts_[k].y(), &c, &r);
+        if (g2.geometry.Contains(c, r)) g2.cells[g2.geometry.Index(c, r)] = occupancy::CellState::kOccupied;
+      }
       const FootprintChecker c2(g2, config_.robot.radius());
       const TransitResult p2 = plan_to(c2, filter_.Estimate().position(), cand.start.position());
       if (!p2.ok()) break;

@@ -61,7 +61,7 @@ struct ApartmentCleanerOptions {
   int transit_landmark_sectors = 4;           // at most one per sector: constraints in different directions (§10.4)
   int max_drops = 3;                  // a start that failed this often (from different places) is dropped for good
   double retry_distance = 0.5;        // [m] a failed start is retried only from at least this far away
-  int max_stuck_backups = 5;          // backups along the trail when nothing is reachable, per part
+  int max_stuck_backups = 6;          // backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part
   int max_replans = 2;                // a bumped transit is re-planned this often, then dropped
   double min_part_gain = 0.05;        // [m^2] a part that cleaned less drops its start (no retry loops)
   double drop_radius = 0.15;          // [m] candidates starting this close to a dropped one are skipped
@@ -84,6 +84,8 @@ struct ApartmentCleanerOptions {
   // the shipped plans (docs/RESULTS.md) it cuts collisions 5-10x but also coverage, because marks
   // at drifted estimates close passages in the belief.
   bool mark_contacts = false;
+  // Bumper contacts are obstacles for the candidate generator (not for transit paths).
+  bool contacts_in_candidates = true;
   // When no transit home can be planned, drive home along the estimated path backwards.
   bool trail_home = true;
   // When nothing is worth a part, drive to the nearest reachable edge of the known-free floor
@@ -109,7 +111,7 @@ struct ApartmentCleanerOptions {
     v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
     v("max_drops", max_drops, 1, 1000, "failures after which a candidate start is dropped for good (3)");
     v("retry_distance", retry_distance, 0.0, 10.0, "a failed start is retried only from this far away [m] (0.5)");
-    v("max_stuck_backups", max_stuck_backups, 0, 1000, "backups along the trail when nothing is reachable, per part (5)");
+    v("max_stuck_backups", max_stuck_backups, 0, 1000, "backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part (6)");
     v("max_replans", max_replans, 0, 100, "re-plans of a bumped transit before the candidate is dropped (2)");
     v("min_part_gain", min_part_gain, 0.0, 100.0, "a part cleaning less than this drops its start [m^2] (0.05)");
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
@@ -118,6 +120,7 @@ struct ApartmentCleanerOptions {
     v("max_explorations", max_explorations, 0, 100000, "drives to the edge of the known-free floor when nothing is worth a part (30)");
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
     v("trail_home", trail_home, "when no transit home can be planned, drive the estimated path back to the dock (on)");
+    v("contacts_in_candidates", contacts_in_candidates, "bumper contacts are obstacles for the next part's candidates, not for transit (on)");
     v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (off: fewer collisions, less coverage)");
     v("wall_lanes", wall_lanes, "first lanes along walls use range-sensor correction against the wall (on)");
     v("free_floor_always", free_floor_always, "free-floor candidates compete at every decision, not only as a fallback");
@@ -255,6 +258,7 @@ class ApartmentCleaner {
   void Drop(const Pose2& start, int strikes);
   std::vector<DroppedStart> dropped_;
   int stuck_ = 0;  // trail backups since the last part
+  std::vector<Eigen::Vector2d> contacts_;  // bumper contacts at the estimate (candidates only)
   std::vector<Eigen::Vector2d> explored_;  // exploration goals so far
   int explorations_ = 0;
   Pose2 dock_;
