@@ -355,7 +355,11 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     for (const TransitPlanner* tp : {&transit, &tight_transit}) {
       costs.emplace(checker, est.position(), tp->options().margin, config_.transit.end_search_radius);
       auto choose = [&] {
+        int attempts = 0;
         for (const RankedCandidate& r : ranked) {
+          // A failed OMPL query spends its whole iteration budget: a bounded number per margin
+          // keeps a decision in a walled-in belief from taking seconds.
+          if (++attempts > config_.cleaner.max_plan_attempts) return;
           const auto q0 = std::chrono::steady_clock::now();
           plan = tp->Plan(checker, est.position(), r.candidate.start.position(), uint32_t(rng_.NextU64()));
           decision.ompl_seconds += Seconds(q0);

@@ -62,6 +62,7 @@ struct ApartmentCleanerOptions {
   int max_drops = 3;                  // a start that failed this often (from different places) is dropped for good
   double retry_distance = 0.5;        // [m] a failed start is retried only from at least this far away
   int max_stuck_backups = 6;          // backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part
+  int max_plan_attempts = 1000;       // OMPL queries per decision and margin, best-ranked candidates first
   int max_replans = 2;                // a bumped transit is re-planned this often, then dropped
   double min_part_gain = 0.05;        // [m^2] a part that cleaned less drops its start (no retry loops)
   double drop_radius = 0.15;          // [m] candidates starting this close to a dropped one are skipped
@@ -112,6 +113,7 @@ struct ApartmentCleanerOptions {
     v("max_drops", max_drops, 1, 1000, "failures after which a candidate start is dropped for good (3)");
     v("retry_distance", retry_distance, 0.0, 10.0, "a failed start is retried only from this far away [m] (0.5)");
     v("max_stuck_backups", max_stuck_backups, 0, 1000, "backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part (6)");
+    v("max_plan_attempts", max_plan_attempts, 1, 100000, "OMPL queries per decision and margin, best candidates first (1000; 8 bounds a decision to about 1 s, coverage then varies more)");
     v("max_replans", max_replans, 0, 100, "re-plans of a bumped transit before the candidate is dropped (2)");
     v("min_part_gain", min_part_gain, 0.0, 100.0, "a part cleaning less than this drops its start [m^2] (0.05)");
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
