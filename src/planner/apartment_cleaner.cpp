@@ -45,6 +45,7 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   config_.part.max_snapshots = config.cleaner.lane_snapshots;
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
+  time_limit_ = config.cleaner.max_sim_time;
   config_.candidates.lane_distance = config_.part.lane_distance;
   dock_ = filter_.Estimate();
   occupancy::GridGeometry g;
@@ -58,7 +59,7 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
 
 ApartmentCleaner::~ApartmentCleaner() = default;
 
-bool ApartmentCleaner::OutOfTime() const { return robot_.Now() >= config_.cleaner.max_sim_time; }
+bool ApartmentCleaner::OutOfTime() const { return robot_.Now() >= time_limit_; }
 
 void ApartmentCleaner::NoteEstimate() {
   const Pose2 est = filter_.Estimate();
@@ -519,25 +520,55 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 
   // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
   status_.mode = CleanerMode::kReturn;
-  for (int attempt = 0; attempt <= config_.cleaner.max_replans && !returned_home_; ++attempt) {
+  // The way home may take longer than what is left of max_sim_time.
+  time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
+  const size_t contacts_before = contacts_.size();
+  for (int attempt = 0; attempt < config_.cleaner.return_attempts && !returned_home_ && !OutOfTime(); ++attempt) {
     if (bumped_) BackOff(on_cycle);
-    const occupancy::OccupancyGrid2D grid = BeliefGrid();
+    // A planned path on the belief, around what the way home has bumped into so far ...
+    occupancy::OccupancyGrid2D grid = BeliefGrid();
+    for (size_t k = contacts_before; k < contacts_.size(); ++k) {
+      int c = 0, r = 0;
+      grid.geometry.CellOf(contacts_[k].x(), contacts_[k].y(), &c, &r);
+      if (grid.geometry.Contains(c, r)) grid.cells[grid.geometry.Index(c, r)] = occupancy::CellState::kOccupied;
+    }
     const FootprintChecker checker(grid, config_.robot.radius());
     const TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
-    if (!plan.ok()) break;
-    returned_home_ = Follow(plan.path, dock_.theta, on_cycle);
-  }
-  // The belief walls the robot in (scans at drifted estimates, bump marks): go home along its own
-  // trail, which the body has driven (§10.1: "use the map to return to its starting point").
-  for (int attempt = 0; config_.cleaner.trail_home && attempt <= config_.cleaner.max_replans && !returned_home_ && !OutOfTime();
-       ++attempt) {
-    if (bumped_) BackOff(on_cycle);
+    if (plan.ok()) {
+      returned_home_ = Follow(plan.path, dock_.theta, on_cycle);
+      continue;
+    }
+    // ... or, when the belief walls the robot in (scans at drifted estimates), its own trail,
+    // which the body has driven (§10.1: "use the map to return to its starting point").
+    if (!config_.cleaner.trail_home) break;
     const std::vector<Eigen::Vector2d> trail = TrailHome();
     if (trail.size() < 2) break;
     returned_home_ = Follow(trail, dock_.theta, on_cycle);
   }
+  if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
   status_.mode = CleanerMode::kDone;
   Cycle(on_cycle);
+}
+
+void ApartmentCleaner::HomeToDockView(const std::function<void(const CleanerStatus&)>& on_cycle) {
+  // The last metres by local visual homing on the view the robot stored at the dock (its first
+  // map node, §2: homing leads back to where a snapshot was taken): after hours of transit the
+  // estimate may be a metre or more off, the view of the dock is not. Steps of dock_homing_step
+  // along the home vector until it turns back (the snapshot's place was passed) or the bumper fires.
+  if (map_.size() == 0 || OutOfTime()) return;
+  const topomap::MapNode& dock_node = map_.node(0);
+  if ((filter_.Estimate().position() - dock_.position()).norm() > config_.cleaner.dock_homing_radius) return;
+  std::optional<double> previous;
+  for (int step = 0; step < config_.cleaner.dock_homing_steps && !OutOfTime(); ++step) {
+    const Pose2 est = filter_.Estimate();
+    const homing::HomingMeasurement h = homing_.Home(dock_node.view, robot_.CaptureView(), std::nullopt);
+    if (!h.valid) break;
+    const double direction = WrapAngle(est.theta + h.home_angle);  // in the estimate's frame
+    if (previous && std::abs(AngleDiff(direction, *previous)) > kPi / 2) break;
+    previous = direction;
+    const Eigen::Vector2d to = est.position() + config_.cleaner.dock_homing_step * Eigen::Vector2d(std::cos(direction), std::sin(direction));
+    if (!Follow({est.position(), to}, std::nullopt, on_cycle)) break;
+  }
 }
 
 }  // namespace meander::planner

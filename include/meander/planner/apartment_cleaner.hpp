@@ -89,6 +89,15 @@ struct ApartmentCleanerOptions {
   bool contacts_in_candidates = true;
   // When no transit home can be planned, drive home along the estimated path backwards.
   bool trail_home = true;
+  // Back at the dock by its estimate, the robot homes on the view it stored there (map node 0):
+  // steps of dock_homing_step along the home vector, at most dock_homing_steps, when the
+  // estimate is within dock_homing_radius of the dock.
+  int return_attempts = 8;            // planned paths or trails home, each after a bump
+  double return_time = 1800.0;        // [s] the way home may run this long beyond max_sim_time
+  bool dock_homing = true;
+  double dock_homing_step = 0.1;    // [m]
+  int dock_homing_steps = 40;
+  double dock_homing_radius = 1.0;  // [m]
   // When nothing is worth a part, drive to the nearest reachable edge of the known-free floor
   // (unknown floor within exploration_reach) and decide again; at most this often per run.
   int max_explorations = 30;
@@ -121,6 +130,12 @@ struct ApartmentCleanerOptions {
     v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (100: parts stop at floor already cleaned)");
     v("max_explorations", max_explorations, 0, 100000, "drives to the edge of the known-free floor when nothing is worth a part (30)");
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
+    v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (8)");
+    v("return_time", return_time, 0.0, 1e6, "the way home may run this long beyond max_sim_time [s] (1800)");
+    v("dock_homing", dock_homing, "the last metres home by visual homing on the view stored at the dock (on)");
+    v("dock_homing_step", dock_homing_step, 0.01, 1.0, "step along the home vector when homing on the dock view [m] (0.1)");
+    v("dock_homing_steps", dock_homing_steps, 0, 10000, "at most this many homing steps to the dock view (40)");
+    v("dock_homing_radius", dock_homing_radius, 0.0, 100.0, "home on the dock view when the estimate is this near the dock [m] (1)");
     v("trail_home", trail_home, "when no transit home can be planned, drive the estimated path back to the dock (on)");
     v("contacts_in_candidates", contacts_in_candidates, "bumper contacts are obstacles for the next part's candidates, not for transit (on)");
     v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (off: fewer collisions, less coverage)");
@@ -230,6 +245,8 @@ class ApartmentCleaner {
   bool OutOfTime() const;
   // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
+  // The last metres home by visual homing on the view stored at the dock (map node 0).
+  void HomeToDockView(const std::function<void(const CleanerStatus&)>& on_cycle);
   // Marks the bumper contact (bearing of the motion in the body frame: 0 forward, pi backward).
   void MarkContact(double bearing);
   // The estimated path from here back to the dock, loops cut short.
@@ -260,7 +277,8 @@ class ApartmentCleaner {
   void Drop(const Pose2& start, int strikes);
   std::vector<DroppedStart> dropped_;
   int stuck_ = 0;  // trail backups since the last part
-  std::vector<Eigen::Vector2d> contacts_;  // bumper contacts at the estimate (candidates only)
+  std::vector<Eigen::Vector2d> contacts_;
+  double time_limit_ = 0.0;  // [s] max_sim_time, and return_time more for the way home  // bumper contacts at the estimate (candidates only)
   std::vector<Eigen::Vector2d> explored_;  // exploration goals so far
   int explorations_ = 0;
   Pose2 dock_;
