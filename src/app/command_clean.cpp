@@ -27,6 +27,7 @@ struct CleanFlags {
   std::string localization = "filter";
   std::string dock;  // "x,y,theta"
   std::string decisions;  // folder for one picture per planner decision
+  double px_per_metre = 0.0;  // picture scale; 0 = the plan drawing's default (about 400 px across)
 };
 
 Pose2 ParseDock(const std::string& s) {
@@ -64,6 +65,9 @@ void RegisterCleanCommand(CLI::App& app) {
   cmd->add_option("--dock", clean->dock, "Start pose x,y,theta (default: the plan's dock, else one chosen)");
   cmd->add_option("--decisions", clean->decisions,
                   "Write one picture per planner decision (belief, candidates, the choice) into this folder");
+  cmd->add_option("--px-per-metre", clean->px_per_metre,
+                  "Scale of the pictures in pixels per metre (0 = default, about 400 px across; max 400)")
+      ->check(CLI::Range(0.0, 400.0));
   cmd->callback([plan_arg, flags, clean]() {
     AppConfig config = LoadAppConfig(*flags);
     if (clean->localization != "filter" && clean->localization != "perfect")
@@ -81,6 +85,7 @@ void RegisterCleanCommand(CLI::App& app) {
     c.cleaner.candidates = config.candidates;
     c.cleaner.objective = config.objective;
     c.cleaner.follower = config.follower;
+    c.cleaner.sweep = config.sweep;
     c.cleaner.cleaner = config.cleaner;
     c.sim = config.sim;
     c.range = config.range;
@@ -124,6 +129,7 @@ void RegisterCleanCommand(CLI::App& app) {
     eval::CoverageDrawOptions decision_draw;
     decision_draw.robot_radius = config.robot.radius();
     decision_draw.robot_height = config.robot.height;
+    decision_draw.px_per_metre = clean->px_per_metre;
     auto on_decision = [&](const planner::DecisionSnapshot& d) {
       if (clean->decisions.empty()) return;
       char name[64];
@@ -143,6 +149,7 @@ void RegisterCleanCommand(CLI::App& app) {
     eval::CoverageDrawOptions draw;
     draw.robot_radius = config.robot.radius();
     draw.robot_height = config.robot.height;
+    draw.px_per_metre = clean->px_per_metre;
     draw.title = plan.name + ": coverage " + Fixed(100 * r.truth.coverage, 1) + " %, repeated " +
                  Fixed(100 * r.truth.repeated, 1) + " %, " + std::to_string(r.parts.size()) + " parts, seed " +
                  std::to_string(flags->seed);
