@@ -37,6 +37,7 @@ struct AppConfig {
   planner::PartCandidateOptions candidates;     // next-part candidates (§10.1)
   planner::AreaVsTransitOptions objective;      // their scoring
   planner::PathFollowerOptions follower;        // transit path following
+  planner::LeftoverSweepOptions sweep;          // sweeping up what the parts left
   planner::ApartmentCleanerOptions cleaner;     // the whole-apartment run
 
   // The sections in a fixed order: the order of `meander config --dump`.
@@ -57,6 +58,7 @@ struct AppConfig {
     s.push_back(MakeOptionSection("candidates", candidates));
     s.push_back(MakeOptionSection("objective", objective));
     s.push_back(MakeOptionSection("follower", follower));
+    s.push_back(MakeOptionSection("sweep", sweep));
     s.push_back(MakeOptionSection("cleaner", cleaner));
     return s;
   }

@@ -185,6 +185,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"cleanable_m2", r.truth.cleanable_m2},
         {"cleaned_m2", r.truth.cleaned_m2},
         {"missed_m2", r.truth.missed_m2},
+        {"missed_edge_m2", r.truth.missed_edge_m2},
         {"path_length_m", r.path_length_m},
         {"transit_length_m", r.transit_length_m},
         {"transit_share", transit_share},
@@ -211,7 +212,8 @@ void RegisterCleanCommand(CLI::App& app) {
     sum << "dock (" << Fixed(c.dock.x, 3) << ", " << Fixed(c.dock.y, 3) << ", " << Fixed(c.dock.theta, 3) << ") from "
         << dock_source << "\n";
     sum << "coverage " << Fixed(100 * r.truth.coverage, 1) << " % of " << Fixed(r.truth.cleanable_m2, 2)
-        << " m^2 cleanable floor (missed " << Fixed(r.truth.missed_m2, 2) << " m^2), repeated "
+        << " m^2 cleanable floor (missed " << Fixed(r.truth.missed_m2, 2) << " m^2, " << Fixed(r.truth.missed_edge_m2, 2)
+        << " of it within " << Fixed(eval::kEdgeBand, 2) << " m of an obstacle), repeated "
         << Fixed(100 * r.truth.repeated, 1) << " %; the robot believes " << Fixed(100 * r.belief.coverage, 1) << " %\n";
     sum << r.parts.size() << " parts, " << r.nodes << " map nodes, path " << Fixed(r.path_length_m, 1)
         << " m (transit " << Fixed(100 * transit_share, 1) << " %), " << r.turns << " turns, "

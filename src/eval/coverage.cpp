@@ -82,16 +82,21 @@ CleanableFloor ComputeCleanableFloor(const world::FloorPlan& plan, const Pose2& 
     f.cleanable_cells += f.cleanable[i];
   }
   f.cleanable_m2 = f.cleanable_cells * g.cell_area();
+  f.obstacle_distance = dist;
   return f;
 }
 
 CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::PortCoverage& cleaned) {
   assert(cleaned.passes().size() == floor.cleanable.size());
   CoverageReport rep;
-  size_t in = 0, repeated = 0, outside = 0;
+  size_t in = 0, repeated = 0, outside = 0, missed_edge = 0;
   const auto& passes = cleaned.passes();
+  const double edge = kEdgeBand + 0.5 * floor.geometry.resolution;
   for (size_t i = 0; i < passes.size(); ++i) {
-    if (passes[i] == 0) continue;
+    if (passes[i] == 0) {
+      missed_edge += floor.cleanable[i] && !floor.obstacle_distance.empty() && floor.obstacle_distance[i] <= edge;
+      continue;
+    }
     if (floor.cleanable[i]) {
       ++in;
       repeated += passes[i] >= 2;
@@ -104,6 +109,7 @@ CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::Po
   rep.cleaned_m2 = in * a;
   rep.cleaned_outside_m2 = outside * a;
   rep.missed_m2 = (floor.cleanable_cells - in) * a;
+  rep.missed_edge_m2 = missed_edge * a;
   rep.coverage = floor.cleanable_cells ? double(in) / double(floor.cleanable_cells) : 0.0;
   rep.repeated = in ? double(repeated) / double(in) : 0.0;
   return rep;

@@ -78,8 +78,10 @@ io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floo
     pts.reserve(s.poses.size());
     for (const Pose2& p : s.poses) pts.push_back(p.position());
     if (pts.size() < 2) continue;
-    if (s.part < 0) {
+    if (s.part == kTransitStretch) {
       canvas.Polyline(pts, {90, 90, 90}, 1, true);
+    } else if (s.part == kSweepStretch) {
+      canvas.Polyline(pts, {60, 20, 90}, 1);  // dark violet, solid: it cleans
     } else {
       canvas.Polyline(pts, PartColour(s.part), 1);
     }

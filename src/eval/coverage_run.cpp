@@ -48,7 +48,9 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   int cycles = 0;
   auto record = [&](const planner::CleanerStatus& s) {
     const auto& path = robot.true_path();
-    const int mode_part = s.mode == planner::CleanerMode::kPart ? s.part : -1;
+    const int mode_part = s.mode == planner::CleanerMode::kPart    ? s.part
+                          : s.mode == planner::CleanerMode::kSweep ? kSweepStretch
+                                                                   : kTransitStretch;
     for (; seen < path.size(); ++seen) {
       if (mode_part != current_mode_part || r.true_path.empty()) {
         r.true_path.push_back({mode_part, {path[seen - 1]}});
@@ -84,7 +86,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
     double len = 0.0;
     for (size_t i = 1; i < s.poses.size(); ++i) len += s.poses[i].DistanceTo(s.poses[i - 1]);
     r.path_length_m += len;
-    if (s.part < 0) r.transit_length_m += len;
+    if (s.part == kTransitStretch) r.transit_length_m += len;
   }
   // Turns on the spot: maximal runs of cycles that rotate without moving, summing > 45 degrees.
   double run = 0.0;

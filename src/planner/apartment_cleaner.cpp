@@ -30,6 +30,7 @@ const char* ToString(CleanerMode m) {
   switch (m) {
     case CleanerMode::kPart: return "part";
     case CleanerMode::kTransit: return "transit";
+    case CleanerMode::kSweep: return "sweep";
     case CleanerMode::kReturn: return "return";
     case CleanerMode::kDone: return "done";
   }
@@ -170,17 +171,24 @@ bool ApartmentCleaner::RunPart(const meander::PartSpec& spec, const std::functio
 }
 
 bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::optional<double> heading,
-                              const std::function<void(const CleanerStatus&)>& on_cycle) {
-  PathFollower follower(config_.follower, path, heading, config_.robot.half_axle);
+                              const std::function<void(const CleanerStatus&)>& on_cycle,
+                              const PathFollowerOptions* options, bool is_transit, bool hug_edges) {
+  PathFollower follower(options ? *options : config_.follower, path, heading, config_.robot.half_axle);
   double since_scan = 0.0, since_correction = 0.0;
   // A generous cycle limit: the path at speed, three times over, plus turns.
   const int limit = int(3.0 * PathLength(path) / (config_.follower.speed * robot_.CycleTime())) + 2000;
   for (int cycle = 0; !follower.done(); ++cycle) {
     if (OutOfTime() || cycle > limit) return false;
+    if (hug_edges) {
+      // Only while tracking: a shift carried through a turn on the spot would point elsewhere.
+      follower.SetLateralShift(follower.tracking()
+                                   ? EdgeShift(robot_.ReadRanges(), follower.lateral_shift(), follower.lateral_offset())
+                                   : 0.0);
+    }
     const WheelOdometry odo = robot_.Step(follower.Step(filter_.Estimate()));
     filter_.Predict(odo, filter_.options().k_odo);
     const double moved = 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));
-    transit_length_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+    if (is_transit) transit_length_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
     since_scan += moved;
     since_correction += moved;
     if (robot_.Bumped()) {
@@ -216,6 +224,32 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
   return true;
 }
 
+double ApartmentCleaner::EdgeShift(const RangeScan& scan, double shift, double offset) const {
+  // A wall beside the body, parallel to the heading: the ±90° beam reads d, the ±60° beam about
+  // d / sin 60°. Then the body should be edge_clearance from it: offset + (d - radius - clearance)
+  // toward that side. The nearer of two such walls wins; without one the shift fades out.
+  const double target = config_.robot.radius() + config_.cleaner.edge_clearance;
+  const double reach = config_.cleaner.edge_reach;
+  double best = std::numeric_limits<double>::infinity(), desired = 0.0;
+  for (const double side : {1.0, -1.0}) {
+    const RangeReading* beside = nullptr;
+    const RangeReading* ahead = nullptr;
+    for (const RangeReading& r : scan.readings) {
+      if (std::abs(AngleDiff(r.bearing, side * kPi / 2)) < 0.05) beside = &r;
+      if (std::abs(AngleDiff(r.bearing, side * kPi / 3)) < 0.05) ahead = &r;
+    }
+    if (!beside || !ahead || !beside->hit || !ahead->hit) continue;
+    const double d = beside->range;
+    if (d - target > reach + std::abs(shift) || std::abs(ahead->range * std::sin(kPi / 3) - d) > 0.04) continue;
+    if (d < best) {
+      best = d;
+      desired = std::clamp(offset + side * (d - target), -reach, reach);
+    }
+  }
+  if (!std::isfinite(best)) return 0.9 * shift;
+  return 0.7 * shift + 0.3 * desired;
+}
+
 void ApartmentCleaner::MarkContact(double bearing) {
   if (!config_.cleaner.mark_contacts) return;
   // The contact lies on the body's rim, ahead in the direction of motion; which side is unknown,
@@ -226,6 +260,24 @@ void ApartmentCleaner::MarkContact(double bearing) {
     const double a = est.theta + bearing + db;
     occupancy_.MarkContact(est.position() + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
   }
+}
+
+occupancy::OccupancyGrid2D ApartmentCleaner::WithContacts(occupancy::OccupancyGrid2D grid, size_t first) const {
+  for (size_t k = first; k < contacts_.size(); ++k) {
+    int c = 0, r = 0;
+    grid.geometry.CellOf(contacts_[k].x(), contacts_[k].y(), &c, &r);
+    if (grid.geometry.Contains(c, r)) grid.cells[grid.geometry.Index(c, r)] = occupancy::CellState::kOccupied;
+  }
+  return grid;
+}
+
+std::vector<Eigen::Vector2d> ApartmentCleaner::TrailBack(double length) const {
+  std::vector<Eigen::Vector2d> back = TrailHome();
+  double len = 0.0;
+  size_t n = 1;
+  for (; n < back.size() && len < length; ++n) len += (back[n] - back[n - 1]).norm();
+  back.resize(std::min(n, back.size()));
+  return back;
 }
 
 std::optional<Eigen::Vector2d> ApartmentCleaner::ExplorationGoal(const occupancy::OccupancyGrid2D& grid,
@@ -329,12 +381,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     // The candidates see the bumper contacts as obstacles (lanes are not proposed through a leg
     // the beams missed again and again); transit paths do not, for a contact marked at a drifted
     // estimate would close a passage that is really open.
-    occupancy::OccupancyGrid2D cand_grid = grid;
-    for (const Eigen::Vector2d& p : contacts_) {
-      int c = 0, r = 0;
-      cand_grid.geometry.CellOf(p.x(), p.y(), &c, &r);
-      if (cand_grid.geometry.Contains(c, r)) cand_grid.cells[cand_grid.geometry.Index(c, r)] = occupancy::CellState::kOccupied;
-    }
+    const occupancy::OccupancyGrid2D cand_grid = WithContacts(grid, 0);
     const FootprintChecker cand_checker(cand_grid, config_.robot.radius());
     PlanningView view;
     view.belief = &cand_grid;
@@ -423,11 +470,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
           Follow(p.path, std::nullopt, on_cycle);
         } else if (config_.cleaner.trail_home) {
           // Walled in by its own belief: back along the trail the body drove, a metre or so.
-          std::vector<Eigen::Vector2d> back = TrailHome();
-          double len = 0.0;
-          size_t n = 1;
-          for (; n < back.size() && len < 1.0; ++n) len += (back[n] - back[n - 1]).norm();
-          back.resize(n);
+          const std::vector<Eigen::Vector2d> back = TrailBack(1.0);
           if (back.size() >= 2) Follow(back, std::nullopt, on_cycle);
         }
         continue;
@@ -439,11 +482,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       // to the dock), and decide again from there.
       const double backup = std::ldexp(1.0, stuck_);
       ++stuck_;
-      std::vector<Eigen::Vector2d> back = TrailHome();
-      double len = 0.0;
-      size_t n = 1;
-      for (; n < back.size() && len < backup; ++n) len += (back[n] - back[n - 1]).norm();
-      back.resize(n);
+      const std::vector<Eigen::Vector2d> back = TrailBack(backup);
       if (back.size() >= 2) {
         status_.mode = CleanerMode::kTransit;
         Follow(back, std::nullopt, on_cycle);
@@ -460,12 +499,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       if (bumped_) BackOff(on_cycle);
       // The re-plan goes around what this transit bumped into (marked at the estimate of a few
       // seconds ago, so well placed); older contacts stay out of transit planning.
-      occupancy::OccupancyGrid2D g2 = BeliefGrid();
-      for (size_t k = contacts_before; k < contacts_.size(); ++k) {
-        int c = 0, r = 0;
-        g2.geometry.CellOf(contacts_[k].x(), contacts_[k].y(), &c, &r);
-        if (g2.geometry.Contains(c, r)) g2.cells[g2.geometry.Index(c, r)] = occupancy::CellState::kOccupied;
-      }
+      const occupancy::OccupancyGrid2D g2 = WithContacts(BeliefGrid(), contacts_before);
       const FootprintChecker c2(g2, config_.robot.radius());
       const TransitResult p2 = plan_to(c2, filter_.Estimate().position(), cand.start.position());
       if (!p2.ok()) break;
@@ -518,6 +552,8 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     stuck_ = 0;
   }
 
+  if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
+
   // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
   status_.mode = CleanerMode::kReturn;
   // The way home may take longer than what is left of max_sim_time.
@@ -526,12 +562,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   for (int attempt = 0; attempt < config_.cleaner.return_attempts && !returned_home_ && !OutOfTime(); ++attempt) {
     if (bumped_) BackOff(on_cycle);
     // A planned path on the belief, around what the way home has bumped into so far ...
-    occupancy::OccupancyGrid2D grid = BeliefGrid();
-    for (size_t k = contacts_before; k < contacts_.size(); ++k) {
-      int c = 0, r = 0;
-      grid.geometry.CellOf(contacts_[k].x(), contacts_[k].y(), &c, &r);
-      if (grid.geometry.Contains(c, r)) grid.cells[grid.geometry.Index(c, r)] = occupancy::CellState::kOccupied;
-    }
+    const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), contacts_before);
     const FootprintChecker checker(grid, config_.robot.radius());
     const TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
     if (plan.ok()) {
@@ -548,6 +579,74 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
   status_.mode = CleanerMode::kDone;
   Cycle(on_cycle);
+}
+
+void ApartmentCleaner::SweepUp(
+    const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
+    const std::function<void(const CleanerStatus&)>& on_cycle) {
+  // No part fits any more: what is left lies along walls and furniture, in corners and passages
+  // narrower than a lane. Sweep paths over it (PlanLeftoverSweep on the robot's own maps, bumper
+  // contacts as obstacles), each reached by an OMPL transit when it starts beyond a short drive.
+  PathFollowerOptions sweep_follower = config_.follower;
+  sweep_follower.lookahead = config_.cleaner.sweep_lookahead;
+  int unstuck = 0, fruitless = 0;
+  // Targets a sweep should have cleaned and did not are left: all of them when it ran to its end
+  // (or could not be planned), those near the bump when the bumper stopped it, and all of them
+  // when none lies near the bump (every try takes some targets: the loop ends).
+  auto abandon = [this](const SweepPlan& sp, bool all) {
+    const Eigen::Vector2d here = filter_.Estimate().position();
+    size_t n = 0;
+    for (const Eigen::Vector2d& t : sp.targets)
+      if (cleaned_->PassesAt(t) == 0 && (all || (t - here).norm() <= config_.cleaner.sweep_bump_radius)) {
+        abandoned_.push_back(t);
+        ++n;
+      }
+    if (n == 0 && !all)
+      for (const Eigen::Vector2d& t : sp.targets)
+        if (cleaned_->PassesAt(t) == 0) abandoned_.push_back(t);
+  };
+  for (int sweep = 0; sweep < config_.cleaner.max_sweeps && fruitless < config_.cleaner.max_fruitless_sweeps &&
+                      !OutOfTime();
+       ++sweep) {
+    if (bumped_) BackOff(on_cycle);
+    const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), 0);
+    const FootprintChecker checker(grid, config_.robot.radius());
+    const Pose2 est = filter_.Estimate();
+    const SweepPlan sp = PlanLeftoverSweep(grid, checker, *cleaned_, est.position(), abandoned_, config_.sweep);
+    if (!sp.ok() && std::isinf(sp.approach_m) && unstuck < 3) {
+      // No station near the estimate (a bump left the body against something): back along the trail.
+      const std::vector<Eigen::Vector2d> back = TrailBack(0.5 * (unstuck + 1));
+      ++unstuck;
+      if (back.size() >= 2) {
+        status_.mode = CleanerMode::kTransit;
+        Follow(back, std::nullopt, on_cycle);
+        continue;
+      }
+    }
+    if (!sp.ok()) break;
+    unstuck = 0;
+    const double before = cleaned_->CleanedArea();
+    const Eigen::Vector2d start = sp.path.front();
+    status_.mode = CleanerMode::kTransit;
+    bool there = true;
+    if (sp.approach_m > config_.sweep.max_approach) {
+      const TransitResult p = plan_to(checker, est.position(), start);
+      there = p.ok() && Follow(p.path, std::nullopt, on_cycle);
+    } else {
+      std::vector<Eigen::Vector2d> way{est.position()};
+      way.insert(way.end(), sp.approach.begin(), sp.approach.end());
+      there = Follow(way, std::nullopt, on_cycle, &sweep_follower);
+    }
+    if (there) {
+      status_.mode = CleanerMode::kSweep;
+      // A single station: a turn on the spot sweeps its disk.
+      const std::optional<double> heading =
+          sp.path.size() == 1 ? std::optional<double>(WrapAngle(filter_.Estimate().theta + kPi)) : std::nullopt;
+      there = Follow(sp.path, heading, on_cycle, &sweep_follower, false, config_.cleaner.hug_edges);
+    }
+    abandon(sp, there || !bumped_);
+    fruitless = cleaned_->CleanedArea() - before < config_.sweep.min_gain ? fruitless + 1 : 0;
+  }
 }
 
 void ApartmentCleaner::HomeToDockView(const std::function<void(const CleanerStatus&)>& on_cycle) {

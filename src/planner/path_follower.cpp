@@ -16,6 +16,17 @@ PathFollower::PathFollower(const PathFollowerOptions& options, std::vector<Eigen
   for (size_t i = 1; i < path_.size(); ++i) cumulative_[i] = cumulative_[i - 1] + (path_[i] - path_[i - 1]).norm();
 }
 
+Eigen::Vector2d PathFollower::NormalAt(double s) const {
+  for (size_t i = 1; i < path_.size(); ++i) {
+    const Eigen::Vector2d ab = path_[i] - path_[i - 1];
+    if (ab.squaredNorm() > 0 && (cumulative_[i] >= s || i + 1 == path_.size())) {
+      const Eigen::Vector2d t = ab.normalized();
+      return {-t.y(), t.x()};
+    }
+  }
+  return Eigen::Vector2d::Zero();
+}
+
 double PathFollower::remaining() const { return std::max(0.0, cumulative_.back() - progress_); }
 
 Eigen::Vector2d PathFollower::LookaheadPoint(const Eigen::Vector2d& p) {
@@ -37,6 +48,7 @@ Eigen::Vector2d PathFollower::LookaheadPoint(const Eigen::Vector2d& p) {
     if (d < best_d) {
       best_d = d;
       best_s = s;
+      if (len2 > 0) offset_ = (p - a - t * ab).dot(Eigen::Vector2d(-ab.y(), ab.x())) / std::sqrt(len2);
     }
   }
   progress_ = std::max(progress_, best_s);
@@ -45,10 +57,10 @@ Eigen::Vector2d PathFollower::LookaheadPoint(const Eigen::Vector2d& p) {
     if (cumulative_[i] >= target) {
       const double seg = cumulative_[i] - cumulative_[i - 1];
       const double t = seg > 0 ? (target - cumulative_[i - 1]) / seg : 1.0;
-      return path_[i - 1] + t * (path_[i] - path_[i - 1]);
+      return path_[i - 1] + t * (path_[i] - path_[i - 1]) + shift_ * NormalAt(target);
     }
   }
-  return path_.back();
+  return path_.back() + shift_ * NormalAt(cumulative_.back());
 }
 
 control::WheelCommand PathFollower::TurnToward(double err) const {
@@ -59,7 +71,7 @@ control::WheelCommand PathFollower::TurnToward(double err) const {
 
 control::WheelCommand PathFollower::Step(const Pose2& est) {
   const Eigen::Vector2d p = est.position();
-  const Eigen::Vector2d goal = path_.back();
+  const Eigen::Vector2d goal = path_.back() + shift_ * NormalAt(cumulative_.back());
   if (phase_ == FollowPhase::kTurnToPath || phase_ == FollowPhase::kTrack) {
     if ((goal - p).norm() <= options_.goal_tolerance) {
       progress_ = cumulative_.back();

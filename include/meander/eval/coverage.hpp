@@ -31,6 +31,7 @@ struct CleanableFloor {
   occupancy::GridGeometry geometry;
   std::vector<uint8_t> centre_reachable;  // collision-free robot centre, connected to the dock
   std::vector<uint8_t> cleanable;
+  std::vector<float> obstacle_distance;  // [m] cell centre to the nearest blocking cell's centre
   size_t cleanable_cells = 0;
   double cleanable_m2 = 0.0;
   bool dock_reachable = false;  // false: the dock itself is not a collision-free centre
@@ -49,7 +50,12 @@ struct CoverageReport {
   double cleaned_m2 = 0.0;      // cleaned ∩ cleanable
   double cleaned_outside_m2 = 0.0;  // cleaned but not cleanable (0 for collision-free true poses)
   double missed_m2 = 0.0;       // cleanable, never cleaned
+  // Of missed_m2, the floor within kEdgeBand of an obstacle (a body hugging walls and furniture
+  // gets it; lanes and paths at a planning margin do not) and the rest (open floor missed).
+  double missed_edge_m2 = 0.0;
 };
+
+constexpr double kEdgeBand = 0.1;  // [m] from the obstacle's square
 
 CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::PortCoverage& cleaned);
 

@@ -29,6 +29,7 @@
 #include "meander/meander/meander_part_options.hpp"
 #include "meander/occupancy/occupancy_map.hpp"
 #include "meander/occupancy/port_coverage.hpp"
+#include "meander/planner/leftover_sweep.hpp"
 #include "meander/planner/part_candidate_generator.hpp"
 #include "meander/planner/part_objective.hpp"
 #include "meander/planner/part_ranking.hpp"
@@ -102,6 +103,19 @@ struct ApartmentCleanerOptions {
   // (unknown floor within exploration_reach) and decide again; at most this often per run.
   int max_explorations = 30;
   double exploration_reach = 0.5;  // [m]
+  // When no part is worth it, sweep up what the parts left (PlanLeftoverSweep: along walls and
+  // furniture, corners, narrow passages) before going home; at most max_sweeps sweeps per run.
+  bool sweeps = true;
+  int max_sweeps = 400;
+  int max_fruitless_sweeps = 6;  // sweeping ends after this many in a row that clean less than sweep.min_gain
+  double sweep_lookahead = 0.1;  // [m] pure-pursuit look-ahead on sweep paths (they hug walls)
+  double sweep_bump_radius = 0.4;  // [m] a sweep stopped by the bumper leaves its targets this near
+  // On sweeps, a wall the side beams (±90°, ±60°) see parallel within reach pulls the body to
+  // edge_clearance from it, by at most edge_reach off the planned path: the belief's 5 cm cells
+  // keep planned paths a few centimetres off walls, the strip along them needs the sensors.
+  bool hug_edges = true;
+  double edge_clearance = 0.01;  // [m]
+  double edge_reach = 0.12;      // [m]
 
   template <class V>
   void Visit(V& v) {
@@ -142,6 +156,14 @@ struct ApartmentCleanerOptions {
     v("wall_lanes", wall_lanes, "first lanes along walls use range-sensor correction against the wall (on)");
     v("free_floor_always", free_floor_always, "free-floor candidates compete at every decision, not only as a fallback");
     v("tight_margin", tight_margin, -0.15, 0.5, "transit margin when nothing is reachable with transit.margin [m] (-0.04)");
+    v("sweeps", sweeps, "sweep up the floor the parts left (along walls, corners, passages) before going home (on)");
+    v("max_sweeps", max_sweeps, 0, 100000, "sweeps per run at most (400)");
+    v("max_fruitless_sweeps", max_fruitless_sweeps, 1, 100000, "sweeping ends after this many sweeps in a row that clean less than sweep.min_gain (6)");
+    v("hug_edges", hug_edges, "on sweeps the side beams pull the body close to walls seen parallel (on)");
+    v("edge_clearance", edge_clearance, 0.0, 0.3, "body clearance to the wall when hugging edges on sweeps [m] (0.01)");
+    v("edge_reach", edge_reach, 0.0, 0.5, "largest sideways shift off the sweep path toward a wall [m] (0.12)");
+    v("sweep_bump_radius", sweep_bump_radius, 0.0, 5.0, "a sweep the bumper stopped leaves its uncleaned targets this near [m] (0.4)");
+    v("sweep_lookahead", sweep_lookahead, 0.02, 2.0, "pure-pursuit look-ahead on sweep paths [m] (0.1)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -156,10 +178,11 @@ struct ApartmentCleanerConfig {
   PartCandidateOptions candidates;
   AreaVsTransitOptions objective;
   PathFollowerOptions follower;
+  LeftoverSweepOptions sweep;
   ApartmentCleanerOptions cleaner;
 };
 
-enum class CleanerMode { kPart, kTransit, kReturn, kDone };
+enum class CleanerMode { kPart, kTransit, kSweep, kReturn, kDone };
 const char* ToString(CleanerMode m);
 
 struct CleanerStatus {
@@ -239,9 +262,21 @@ class ApartmentCleaner {
   // max_lanes > 0 caps the part's lanes.
   bool RunPart(const meander::PartSpec& spec, const std::function<void(const CleanerStatus&)>& on_cycle,
                PartRecord record, int max_lanes);
-  // Drives a planned path; false when the bumper fired.
+  // Drives a planned path; false when the bumper fired. follower: other options than the
+  // transit's (sweeps); is_transit: the length counts as transit.
   bool Follow(const std::vector<Eigen::Vector2d>& path, std::optional<double> heading,
-              const std::function<void(const CleanerStatus&)>& on_cycle);
+              const std::function<void(const CleanerStatus&)>& on_cycle, const PathFollowerOptions* follower = nullptr,
+              bool is_transit = true, bool hug_edges = false);
+  // The sideways shift that brings the body to edge_clearance from a wall beside it (side beams),
+  // given the current shift and the body's offset from the path; decays without such a wall.
+  double EdgeShift(const RangeScan& scan, double shift, double offset) const;
+  // The belief grid with the bumper contacts since index `first` marked occupied.
+  occupancy::OccupancyGrid2D WithContacts(occupancy::OccupancyGrid2D grid, size_t first) const;
+  // The estimated path back toward the dock (TrailHome), cut after `length` metres.
+  std::vector<Eigen::Vector2d> TrailBack(double length) const;
+  // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
+  void SweepUp(const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
+               const std::function<void(const CleanerStatus&)>& on_cycle);
   bool OutOfTime() const;
   // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
@@ -277,9 +312,10 @@ class ApartmentCleaner {
   void Drop(const Pose2& start, int strikes);
   std::vector<DroppedStart> dropped_;
   int stuck_ = 0;  // trail backups since the last part
-  std::vector<Eigen::Vector2d> contacts_;
-  double time_limit_ = 0.0;  // [s] max_sim_time, and return_time more for the way home  // bumper contacts at the estimate (candidates only)
+  std::vector<Eigen::Vector2d> contacts_;  // bumper contacts at the estimate (candidates, re-plans, sweeps)
+  double time_limit_ = 0.0;  // [s] max_sim_time, and return_time more for the way home
   std::vector<Eigen::Vector2d> explored_;  // exploration goals so far
+  std::vector<Eigen::Vector2d> abandoned_;  // sweep targets that sweeps did not get
   int explorations_ = 0;
   Pose2 dock_;
   Pose2 last_mark_;

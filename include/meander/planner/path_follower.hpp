@@ -52,6 +52,15 @@ class PathFollower {
   bool done() const { return phase_ == FollowPhase::kDone; }
   // Distance along the path still to go [m], from the last projection.
   double remaining() const;
+  // Follow the path shifted sideways by `shift` [m] (positive: to the left of its direction):
+  // a caller holding the body at a measured distance from a wall (sweeps along edges).
+  void SetLateralShift(double shift) { shift_ = shift; }
+  double lateral_shift() const { return shift_; }
+  // Signed distance [m] of the last position from the unshifted path (left positive), at the
+  // last projection.
+  double lateral_offset() const { return offset_; }
+  // Tracking the path (not turning on the spot toward it or to the final heading).
+  bool tracking() const { return phase_ == FollowPhase::kTrack; }
 
  private:
   control::WheelCommand TurnToward(double heading_error) const;
@@ -64,6 +73,10 @@ class PathFollower {
   double half_axle_;
   FollowPhase phase_ = FollowPhase::kTurnToPath;
   double progress_ = 0.0;  // arc length of the last projection (never decreases)
+  double shift_ = 0.0;     // [m] lateral shift of the followed line
+  double offset_ = 0.0;    // [m] last lateral offset from the path
+  // Left normal of the path at arc length s.
+  Eigen::Vector2d NormalAt(double s) const;
 };
 
 }  // namespace meander::planner
