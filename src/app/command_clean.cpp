@@ -28,6 +28,8 @@ struct CleanFlags {
   std::string dock;  // "x,y,theta"
   std::string decisions;  // folder for one picture per planner decision
   double px_per_metre = 0.0;  // picture scale; 0 = the plan drawing's default (about 400 px across)
+  std::string frames;         // folder for an image sequence of the run
+  double frame_interval = 60.0;  // [s] simulated time between frames
 };
 
 Pose2 ParseDock(const std::string& s) {
@@ -65,6 +67,12 @@ void RegisterCleanCommand(CLI::App& app) {
   cmd->add_option("--dock", clean->dock, "Start pose x,y,theta (default: the plan's dock, else one chosen)");
   cmd->add_option("--decisions", clean->decisions,
                   "Write one picture per planner decision (belief, candidates, the choice) into this folder");
+  cmd->add_option("--frames", clean->frames,
+                  "Write an image sequence of the run into this folder (frame_00000.png, ...: the coverage picture "
+                  "so far)");
+  cmd->add_option("--frame-interval", clean->frame_interval, "Simulated seconds between frames")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e6));
   cmd->add_option("--px-per-metre", clean->px_per_metre,
                   "Scale of the pictures in pixels per metre (0 = default, about 400 px across; max 400)")
       ->check(CLI::Range(0.0, 400.0));
@@ -136,13 +144,25 @@ void RegisterCleanCommand(CLI::App& app) {
       std::snprintf(name, sizeof name, "/decision_%04d.png", d.index);
       eval::DrawDecision(plan, d, 12, decision_draw).SavePng(clean->decisions + name);
     };
+    if (!clean->frames.empty()) io::EnsureDirectory(clean->frames);
+    eval::CoverageDrawOptions frame_draw = decision_draw;
+    auto on_frame = [&](const eval::RunFrame& f) {
+      const eval::CoverageReport rep = eval::EvaluateCoverage(*f.floor, *f.cleaned);
+      frame_draw.title = plan.name + "  t " + Fixed(f.status.time / 60.0, 1) + " min  coverage " +
+                         Fixed(100 * rep.coverage, 1) + " %  part " + std::to_string(f.status.part) + " " +
+                         planner::ToString(f.status.mode);
+      char name[64];
+      std::snprintf(name, sizeof name, "/frame_%05d.png", f.index);
+      eval::DrawCoverage(plan, *f.floor, *f.cleaned, *f.path, frame_draw).SavePng(clean->frames + name);
+    };
     ProgressBar bar("clean", 100.0);
     const eval::CleaningRunResult r = eval::RunCleaning(
         plan, c, flags->seed, homing, renderer.get(), [&bar](const planner::CleanerStatus& s, double cov) {
           bar.Update(100.0 * cov, "t " + Fixed(s.time / 60.0, 1) + " min, part " + std::to_string(s.part) + " " +
                                       planner::ToString(s.mode));
         },
-        on_decision);
+        on_decision, clean->frames.empty() ? std::function<void(const eval::RunFrame&)>{} : on_frame,
+        clean->frame_interval);
     bar.Finish();
 
     const std::string dir = flags->out + "/";

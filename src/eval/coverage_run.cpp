@@ -1,6 +1,7 @@
 #include "meander/eval/coverage_run.hpp"
 
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -12,7 +13,8 @@ namespace meander::eval {
 CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunConfig& config, uint64_t seed,
                               const HomingFactory& make_homing, const world::PanoramicRenderer* renderer,
                               const std::function<void(const planner::CleanerStatus&, double)>& progress,
-                              const std::function<void(const planner::DecisionSnapshot&)>& on_decision) {
+                              const std::function<void(const planner::DecisionSnapshot&)>& on_decision,
+                              const std::function<void(const RunFrame&)>& on_frame, double frame_interval) {
   const auto t0 = std::chrono::steady_clock::now();
   CleaningRunResult r;
   r.seed = seed;
@@ -46,6 +48,8 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   int current_mode_part = -2;
   double coverage_so_far = 0.0;
   int cycles = 0;
+  int frames = 0;
+  double next_frame = 0.0;
   auto record = [&](const planner::CleanerStatus& s) {
     const auto& path = robot.true_path();
     const int mode_part = s.mode == planner::CleanerMode::kPart    ? s.part
@@ -58,6 +62,17 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
       }
       r.true_path.back().poses.push_back(path[seen]);
       r.true_cleaned->AddPose(path[seen]);
+    }
+    if (on_frame && (s.time >= next_frame || s.mode == planner::CleanerMode::kDone)) {
+      RunFrame f;
+      f.index = frames++;
+      f.status = s;
+      f.floor = &r.floor;
+      f.cleaned = r.true_cleaned.get();
+      f.path = &r.true_path;
+      on_frame(f);
+      next_frame = s.mode == planner::CleanerMode::kDone ? std::numeric_limits<double>::infinity()
+                                                         : next_frame + frame_interval;
     }
     if (!progress) return;
     // The coverage shown while running is recounted every 20 s of simulated time (a full count

@@ -58,10 +58,21 @@ struct CleaningRunResult {
   std::string topomap_json;                 // nodes with estimate, truth, part, lane
 };
 
+// The run so far, world side (for an image sequence of the run). Pointers valid during the call.
+struct RunFrame {
+  int index = 0;
+  planner::CleanerStatus status;
+  const CleanableFloor* floor = nullptr;
+  const occupancy::PortCoverage* cleaned = nullptr;  // by the true poses
+  const std::vector<PathStretch>* path = nullptr;    // the true path so far
+};
+
 // progress: (status, coverage of the cleanable floor so far by the truth) every cycle.
+// on_frame: every frame_interval [s] of simulated time (and at the end), when given.
 CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunConfig& config, uint64_t seed,
                               const HomingFactory& homing, const world::PanoramicRenderer* renderer,
                               const std::function<void(const planner::CleanerStatus&, double)>& progress = {},
-                              const std::function<void(const planner::DecisionSnapshot&)>& on_decision = {});
+                              const std::function<void(const planner::DecisionSnapshot&)>& on_decision = {},
+                              const std::function<void(const RunFrame&)>& on_frame = {}, double frame_interval = 60.0);
 
 }  // namespace meander::eval
