@@ -64,6 +64,28 @@ TEST(PathFollower, StartingOffThePathConvergesOntoIt) {
   EXPECT_LT(late_dev, 0.01);
 }
 
+TEST(PathFollower, ALateralShiftIsHeldAndReportedAsOffset) {
+  // The sweep's edge hugging: the followed line moves 0.08 m to the left of the path; the body
+  // settles on it, the reported offset says so, and the path end counts as reached there.
+  const std::vector<Eigen::Vector2d> path = {{0.0, 0.0}, {3.0, 0.0}};
+  PathFollowerOptions o;
+  o.lookahead = 0.1;
+  PathFollower f(o, path, std::nullopt, kHalfAxle);
+  f.SetLateralShift(0.08);
+  Pose2 pose(0.0, 0.0, 0.0);
+  int cycles = 0;
+  double y_late = 0.0;
+  while (!f.done() && cycles < 2000) {
+    pose = Move(pose, f.Step(pose));
+    if (pose.x > 1.5 && pose.x < 2.5) y_late = std::max(y_late, std::abs(pose.y - 0.08));
+    ++cycles;
+  }
+  ASSERT_TRUE(f.done()) << pose;
+  EXPECT_LT(y_late, 0.01) << pose;
+  EXPECT_NEAR(f.lateral_offset(), 0.08, 0.01);
+  EXPECT_NEAR(pose.x, 3.0, 0.04);
+}
+
 TEST(PathFollower, SinglePointPathOnlyTurns) {
   PathFollower f({}, {{1.0, 1.0}}, kPi / 2, kHalfAxle);
   Pose2 pose(1.0, 1.0, 0.0);
