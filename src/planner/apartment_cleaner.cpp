@@ -56,6 +56,10 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   g.origin_y = std::floor((dock_.y - e) / res) * res;
   g.width = g.height = int(std::ceil(2 * e / res));
   cleaned_ = std::make_unique<occupancy::PortCoverage>(g, config.cleaner.port_width);
+  occupancy::GridGeometry fine = g;
+  fine.resolution = config.cleaner.fine_cleaned_resolution;
+  fine.width = fine.height = int(std::ceil(2 * e / fine.resolution));
+  fine_cleaned_ = std::make_unique<occupancy::PortCoverage>(fine, config.cleaner.port_width);
 }
 
 ApartmentCleaner::~ApartmentCleaner() = default;
@@ -66,6 +70,7 @@ void ApartmentCleaner::NoteEstimate() {
   const Pose2 est = filter_.Estimate();
   estimated_path_.push_back(est);
   cleaned_->AddPose(est);
+  fine_cleaned_->AddPose(est);
   if (estimated_path_.size() == 1 || est.DistanceTo(last_mark_) >= config_.cleaner.scan_spacing) {
     // The body was here and felt no bump: its disk is free space (at the estimate).
     occupancy_.MarkTraversed(est.position(), config_.robot.radius());
@@ -277,6 +282,17 @@ std::vector<Eigen::Vector2d> ApartmentCleaner::TrailBack(double length) const {
   size_t n = 1;
   for (; n < back.size() && len < length; ++n) len += (back[n] - back[n - 1]).norm();
   back.resize(std::min(n, back.size()));
+  return back;
+}
+
+std::vector<Eigen::Vector2d> ApartmentCleaner::Retrace(double length) const {
+  std::vector<Eigen::Vector2d> back;
+  double len = 0.0;
+  for (auto it = estimated_path_.rbegin(); it != estimated_path_.rend() && len < length; ++it) {
+    if (!back.empty() && (it->position() - back.back()).norm() < 0.05) continue;
+    if (!back.empty()) len += (it->position() - back.back()).norm();
+    back.push_back(it->position());
+  }
   return back;
 }
 
@@ -559,6 +575,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   // The way home may take longer than what is left of max_sim_time.
   time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
   const size_t contacts_before = contacts_.size();
+  int retraced = 0;
   for (int attempt = 0; attempt < config_.cleaner.return_attempts && !returned_home_ && !OutOfTime(); ++attempt) {
     if (bumped_) BackOff(on_cycle);
     // A planned path on the belief, around what the way home has bumped into so far ...
@@ -570,8 +587,18 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       continue;
     }
     // ... or, when the belief walls the robot in (scans at drifted estimates), its own trail,
-    // which the body has driven (§10.1: "use the map to return to its starting point").
+    // which the body has driven (§10.1: "use the map to return to its starting point"): first
+    // the way it just came, 0.5, 1, 2 m (out of a passage too tight for a planned path; the
+    // trail home cuts loops and may cut a corner there), then the whole trail home.
     if (!config_.cleaner.trail_home) break;
+    if (retraced < 3) {
+      const std::vector<Eigen::Vector2d> back = Retrace(0.5 * std::ldexp(1.0, retraced++));
+      if (back.size() >= 2) {
+        Follow(back, std::nullopt, on_cycle);
+        --attempt;  // a retrace is not an attempt at the way home
+        continue;
+      }
+    }
     const std::vector<Eigen::Vector2d> trail = TrailHome();
     if (trail.size() < 2) break;
     returned_home_ = Follow(trail, dock_.theta, on_cycle);
@@ -589,21 +616,22 @@ void ApartmentCleaner::SweepUp(
   // contacts as obstacles), each reached by an OMPL transit when it starts beyond a short drive.
   PathFollowerOptions sweep_follower = config_.follower;
   sweep_follower.lookahead = config_.cleaner.sweep_lookahead;
-  int unstuck = 0, fruitless = 0;
+  int unstuck = 0, fruitless = 0, no_path = 0;
   // Targets a sweep should have cleaned and did not are left: all of them when it ran to its end
   // (or could not be planned), those near the bump when the bumper stopped it, and all of them
   // when none lies near the bump (every try takes some targets: the loop ends).
-  auto abandon = [this](const SweepPlan& sp, bool all) {
+  const double res = config_.cleaner.belief_resolution;
+  auto abandon = [this, res](const SweepPlan& sp, bool all) {
     const Eigen::Vector2d here = filter_.Estimate().position();
     size_t n = 0;
     for (const Eigen::Vector2d& t : sp.targets)
-      if (cleaned_->PassesAt(t) == 0 && (all || (t - here).norm() <= config_.cleaner.sweep_bump_radius)) {
+      if (UncleanedQuarters(*fine_cleaned_, t, res) > 0 && (all || (t - here).norm() <= config_.cleaner.sweep_bump_radius)) {
         abandoned_.push_back(t);
         ++n;
       }
     if (n == 0 && !all)
       for (const Eigen::Vector2d& t : sp.targets)
-        if (cleaned_->PassesAt(t) == 0) abandoned_.push_back(t);
+        if (UncleanedQuarters(*fine_cleaned_, t, res) > 0) abandoned_.push_back(t);
   };
   for (int sweep = 0; sweep < config_.cleaner.max_sweeps && fruitless < config_.cleaner.max_fruitless_sweeps &&
                       !OutOfTime();
@@ -612,10 +640,10 @@ void ApartmentCleaner::SweepUp(
     const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), 0);
     const FootprintChecker checker(grid, config_.robot.radius());
     const Pose2 est = filter_.Estimate();
-    const SweepPlan sp = PlanLeftoverSweep(grid, checker, *cleaned_, est.position(), abandoned_, config_.sweep);
+    const SweepPlan sp = PlanLeftoverSweep(grid, checker, *fine_cleaned_, est.position(), abandoned_, config_.sweep);
     if (!sp.ok() && std::isinf(sp.approach_m) && unstuck < 3) {
-      // No station near the estimate (a bump left the body against something): back along the trail.
-      const std::vector<Eigen::Vector2d> back = TrailBack(0.5 * (unstuck + 1));
+      // No station near the estimate (a bump left the body against something): back the way it came.
+      const std::vector<Eigen::Vector2d> back = Retrace(0.5 * (unstuck + 1));
       ++unstuck;
       if (back.size() >= 2) {
         status_.mode = CleanerMode::kTransit;
@@ -623,14 +651,27 @@ void ApartmentCleaner::SweepUp(
         continue;
       }
     }
+    if (getenv("MEANDER_DEBUG")) fprintf(stderr, "sweep %d t %.0f ok %d start %.2f %.2f gain %.3f appr %.2f fruitless %d\n", sweep, robot_.Now(), sp.ok(), sp.ok() ? sp.path.front().x() : 0.0, sp.ok() ? sp.path.front().y() : 0.0, sp.gain_m2, sp.approach_m, fruitless);
     if (!sp.ok()) break;
     unstuck = 0;
-    const double before = cleaned_->CleanedArea();
+    const double before = fine_cleaned_->CleanedArea();
     const Eigen::Vector2d start = sp.path.front();
     status_.mode = CleanerMode::kTransit;
     bool there = true;
     if (sp.approach_m > config_.sweep.max_approach) {
       const TransitResult p = plan_to(checker, est.position(), start);
+      if (getenv("MEANDER_DEBUG")) fprintf(stderr, "   plan ok %d from %.2f %.2f\n", p.ok(), est.x, est.y);
+      if (!p.ok() && no_path < 3) {
+        // Perhaps only from here (a corner too tight for the transit margin): back along the
+        // trail and plan again before the targets are given up.
+        ++no_path;
+        const std::vector<Eigen::Vector2d> back = Retrace(0.25 * std::ldexp(1.0, no_path));
+        if (back.size() >= 2) {
+          Follow(back, std::nullopt, on_cycle);
+          continue;
+        }
+      }
+      no_path = 0;
       there = p.ok() && Follow(p.path, std::nullopt, on_cycle);
     } else {
       std::vector<Eigen::Vector2d> way{est.position()};
@@ -644,8 +685,9 @@ void ApartmentCleaner::SweepUp(
           sp.path.size() == 1 ? std::optional<double>(WrapAngle(filter_.Estimate().theta + kPi)) : std::nullopt;
       there = Follow(sp.path, heading, on_cycle, &sweep_follower, false, config_.cleaner.hug_edges);
     }
+    if (getenv("MEANDER_DEBUG")) fprintf(stderr, "   there %d bumped %d est %.2f %.2f gained %.3f\n", there, bumped_, filter_.Estimate().x, filter_.Estimate().y, fine_cleaned_->CleanedArea() - before);
     abandon(sp, there || !bumped_);
-    fruitless = cleaned_->CleanedArea() - before < config_.sweep.min_gain ? fruitless + 1 : 0;
+    fruitless = fine_cleaned_->CleanedArea() - before < config_.sweep.min_gain ? fruitless + 1 : 0;
   }
 }
 

@@ -16,6 +16,18 @@ struct Step {
 };
 constexpr Step kNeighbours[8] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
 
+}  // namespace
+
+int UncleanedQuarters(const occupancy::PortCoverage& cleaned, const Eigen::Vector2d& centre, double cell) {
+  const double q = 0.25 * cell;
+  int n = 0;
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(-q, -q), Eigen::Vector2d(q, -q), Eigen::Vector2d(-q, q), Eigen::Vector2d(q, q)})
+    n += cleaned.PassesAt(centre + d) == 0;
+  return n;
+}
+
+namespace {
+
 // The sweep's working state on the belief grid.
 class SweepGrid {
  public:
@@ -39,7 +51,7 @@ class SweepGrid {
     for (size_t i = 0; i < g_.size(); ++i) {
       if (belief.cells[i] != CellState::kFree) continue;
       const Eigen::Vector2d p = g_.CellCenter(i);
-      remaining_[i] = !excluded[i] && cleaned.PassesAt(p) == 0;
+      remaining_[i] = excluded[i] ? 0 : uint8_t(UncleanedQuarters(cleaned, p, g_.resolution));
       // The checker's bound is a cell diagonal short (a point anywhere in its cell); at a cell
       // centre the exact test lets the body come a few centimetres closer to walls.
       const double clearance = checker.Clearance(p);
@@ -74,7 +86,7 @@ class SweepGrid {
   const GridGeometry& geometry() const { return g_; }
   bool IsStation(int c, int r) const { return g_.Contains(c, r) && station_[g_.Index(c, r)]; }
 
-  // Target cells the station at (c, r) would clean.
+  // Target floor the station at (c, r) would clean, in quarter cells.
   int Gain(int c, int r) const {
     int n = 0;
     for (const Step& s : disk_) {
@@ -83,11 +95,11 @@ class SweepGrid {
     }
     for (const Step& s : ring_) {
       const int cc = c + s.dc, rr = r + s.dr;
-      if (g_.Contains(cc, rr)) n += remaining_[g_.Index(cc, rr)] & edge_[g_.Index(cc, rr)];
+      if (g_.Contains(cc, rr) && edge_[g_.Index(cc, rr)]) n += remaining_[g_.Index(cc, rr)];
     }
     return n;
   }
-  // Cleans the disk around (c, r); the number of target cells it took.
+  // Cleans the disk around (c, r); the target quarter cells it took.
   int Cover(int c, int r) {
     int n = 0;
     for (const Step& s : disk_) {
@@ -166,7 +178,8 @@ class SweepGrid {
  private:
   static constexpr float kInf = std::numeric_limits<float>::infinity();
   GridGeometry g_;
-  std::vector<uint8_t> station_, remaining_, edge_;
+  std::vector<uint8_t> station_, edge_;
+  std::vector<uint8_t> remaining_;  // uncleaned quarters (0-4) of each target cell
   std::vector<Step> disk_, ring_;  // within reach; beyond it, within reach + edge_reach (edge targets)
   std::vector<float> cost_;
   std::vector<long> parent_;
@@ -224,7 +237,7 @@ std::vector<Eigen::Vector2d> Walk(SweepGrid& grid, size_t start_cell, const Left
     // Nothing next to the body: drive (along stations) to the nearest place worth cleaning.
     double cost = 0.0;
     const std::vector<size_t> hop =
-        grid.NearestWorthwhile({{g.Index(c, r), 0.0f}}, o.min_station_cells, o.max_approach, &cost);
+        grid.NearestWorthwhile({{g.Index(c, r), 0.0f}}, 4 * o.min_station_cells, o.max_approach, &cost);
     if (hop.size() < 2) break;
     for (size_t h = 1; h < hop.size(); ++h) {
       const int hc = int(hop[h] % size_t(g.width)), hr = int(hop[h] / size_t(g.width));
@@ -268,17 +281,35 @@ SweepPlan PlanLeftoverSweep(const occupancy::OccupancyGrid2D& belief, const Foot
   // in a corner), its targets are spent and the next nearest is tried.
   for (int attempt = 0; attempt < o.max_starts; ++attempt) {
     double approach = 0.0;
-    const std::vector<size_t> first =
-        grid.NearestWorthwhile(seeds, o.min_station_cells, std::numeric_limits<double>::infinity(), &approach);
-    if (first.empty()) return plan;
+    std::vector<size_t> first =
+        grid.NearestWorthwhile(seeds, 4 * o.min_station_cells, std::numeric_limits<double>::infinity(), &approach);
+    bool elsewhere = false;
+    if (first.empty()) {
+      // Nothing left where stations lead (a door too tight for a station's margin, say): the
+      // nearest worthwhile station anywhere, reached by a transit (OMPL with its own margins).
+      double best = std::numeric_limits<double>::infinity();
+      for (int r = 0; r < g.height; ++r)
+        for (int c = 0; c < g.width; ++c) {
+          if (!grid.IsStation(c, r)) continue;
+          const double d = (g.CellCenter(c, r) - from).norm();
+          if (d < best && grid.Gain(c, r) >= 4 * o.min_station_cells) {
+            best = d;
+            first = {g.Index(c, r)};
+          }
+        }
+      if (first.empty()) return plan;
+      approach = std::max(best, o.max_approach + 1e-3);
+      elsewhere = true;
+    }
     size_t covered = 0;
     double length = 0.0;
     grid.taken_.clear();
     std::vector<Eigen::Vector2d> pts = Walk(grid, first.back(), o, &covered, &length);
-    const double gain = double(covered) * g.cell_area();
+    const double gain = double(covered) * 0.25 * g.cell_area();
     if (gain < o.min_gain) continue;
     std::vector<Eigen::Vector2d> approach_pts;
-    for (size_t i : first) approach_pts.push_back(g.CellCenter(i));
+    if (!elsewhere)
+      for (size_t i : first) approach_pts.push_back(g.CellCenter(i));
     plan.path = Corners(pts);
     plan.approach = Corners(approach_pts);
     plan.approach_m = approach;

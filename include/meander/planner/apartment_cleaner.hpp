@@ -55,6 +55,7 @@ struct ApartmentCleanerOptions {
   double port_width = 0.3;            // [m] suction port for the belief of what was cleaned (DESIGN.md §5)
   double belief_extent = 25.0;        // [m] the belief maps cover +-this around the dock
   double belief_resolution = 0.05;    // [m] 2-D planning grid
+  double fine_cleaned_resolution = 0.025;  // [m] the cleaned map the sweeps look at (the last cm along walls)
   double scan_spacing = 0.05;         // [m] travel between occupancy updates on transit / footprint marks
   bool corrections = true;            // homing corrections on transit paths
   double transit_correction_distance = 0.1;  // [m] a homing correction every D on transit (§3.3: D = 0.1)
@@ -128,6 +129,7 @@ struct ApartmentCleanerOptions {
     v("port_width", port_width, 0.05, 2.0, "suction port width for the belief of what was cleaned [m] (DESIGN.md §5: 0.3)");
     v("belief_extent", belief_extent, 2.0, 500.0, "belief maps cover +- this around the dock [m] (25)");
     v("belief_resolution", belief_resolution, 0.01, 0.5, "2-D planning grid cell [m] (0.05)");
+    v("fine_cleaned_resolution", fine_cleaned_resolution, 0.005, 0.5, "cell of the cleaned map sweeps plan on [m] (0.025)");
     v("scan_spacing", scan_spacing, 0.005, 1.0, "travel between occupancy updates on transit [m] (0.05)");
     v("corrections", corrections, "homing corrections on transit paths");
     v("transit_correction_distance", transit_correction_distance, 0.01, 10.0, "homing correction spacing on transit [m] (§3.3: 0.1)");
@@ -272,6 +274,9 @@ class ApartmentCleaner {
   double EdgeShift(const RangeScan& scan, double shift, double offset) const;
   // The belief grid with the bumper contacts since index `first` marked occupied.
   occupancy::OccupancyGrid2D WithContacts(occupancy::OccupancyGrid2D grid, size_t first) const;
+  // The last `length` metres of the estimated path, backwards (no loops cut: the way the body
+  // just came, the safe way out of a cage of chair legs).
+  std::vector<Eigen::Vector2d> Retrace(double length) const;
   // The estimated path back toward the dock (TrailHome), cut after `length` metres.
   std::vector<Eigen::Vector2d> TrailBack(double length) const;
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
@@ -301,6 +306,7 @@ class ApartmentCleaner {
   Rng rng_;
   occupancy::OccupancyMap occupancy_;
   std::unique_ptr<occupancy::PortCoverage> cleaned_;
+  std::unique_ptr<occupancy::PortCoverage> fine_cleaned_;  // the same at fine_cleaned_resolution (sweeps)
   std::vector<Pose2> estimated_path_;
   std::vector<PartRecord> parts_;
   std::vector<DecisionRecord> decisions_;

@@ -16,7 +16,10 @@
 // The path is a greedy walk over stations: step to the 8-neighbour that cleans the most targets
 // (ties: straight on), and when no neighbour cleans any, the shortest station path (Dijkstra,
 // at most `max_approach`) to the nearest station that cleans at least `min_station_cells`. It
-// ends after `max_length` or when nothing is left in reach. A pure function: same maps, same path.
+// ends after `max_length` or when nothing is left in reach. The first station is the nearest
+// along stations from the robot, or, when none is left there, the nearest by straight line
+// anywhere (approach_m > max_approach: the caller gets there by a transit). A pure function:
+// same maps, same path.
 
 #include <vector>
 
@@ -37,7 +40,7 @@ struct LeftoverSweepOptions {
   double edge_reach = 0.1;       // [m] (0: plan for the port's reach only)
   double max_length = 12.0;      // [m] a sweep path is at most this long (the planner decides again after it)
   double max_approach = 1.0;     // [m] longest station path between two cleaning stretches in one sweep
-  int min_station_cells = 3;     // a station worth driving to cleans at least this many target cells
+  int min_station_cells = 3;     // a station worth driving to cleans at least this many target cells' worth
   double min_gain = 0.03;        // [m^2] a sweep cleaning less is not worth planning
   double exclusion_radius = 0.03;  // [m] targets this near an abandoned target are no targets
   double seed_radius = 0.9;      // [m] the walk starts at a station this near the robot (0.3 m first)
@@ -62,7 +65,8 @@ struct LeftoverSweepOptions {
 struct SweepPlan {
   // Station centres from the first cleaning station on (the way there is a transit's business).
   std::vector<Eigen::Vector2d> path;
-  // Station path from the station nearest the robot to path.front() (corners only).
+  // Station path from the station nearest the robot to path.front() (corners only); empty when
+  // the first station lies where stations do not lead (a transit's business).
   std::vector<Eigen::Vector2d> approach;
   // Centres of the target cells the path should clean (by the disk model): the caller abandons
   // those still uncleaned afterwards, so that floor no body reaches does not draw sweep after sweep.
@@ -72,6 +76,11 @@ struct SweepPlan {
   double approach_m = 0.0;  // station path from `from` to path.front() (+inf: none; 0: from is a station)
   bool ok() const { return !path.empty(); }
 };
+
+// Of the four quarters of the belief cell (side `cell`) centred at `centre`, how many the
+// cleaned map has not swept (sampled at the quarters' centres). The robot's cleaned map is finer
+// than the planning grid, so that the last centimetres along walls show as uncleaned.
+int UncleanedQuarters(const occupancy::PortCoverage& cleaned, const Eigen::Vector2d& centre, double cell);
 
 // belief: the planning grid (contacts already marked occupied by the caller); checker over it;
 // cleaned: the robot's belief of what it cleaned; from: the estimated position; abandoned:
