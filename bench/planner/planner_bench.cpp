@@ -3,6 +3,8 @@
 //   BM_CandidateDecision candidate generation + transit cost map + ranking after one part, the
 //                        robot's whole decision minus the OMPL query, on a 6 m x 4 m room of
 //                        0.05 m cells (the size of a room's belief map).
+//   BM_LeftoverSweep     one sweep plan (PlanLeftoverSweep) over the strips a meander part left
+//                        along the walls of the same room, on a 2.5 cm cleaned map.
 // Run: build-planner/bench/planner/planner_bench --benchmark_min_time=0.5
 
 #include <benchmark/benchmark.h>
@@ -11,6 +13,7 @@
 
 #include "meander/core/angles.hpp"
 #include "meander/planner/footprint_checker.hpp"
+#include "meander/planner/leftover_sweep.hpp"
 #include "meander/planner/part_candidate_generator.hpp"
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/transit_planner.hpp"
@@ -95,6 +98,32 @@ void BM_CandidateDecision(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CandidateDecision)->Unit(benchmark::kMillisecond);
+
+void BM_LeftoverSweep(benchmark::State& state) {
+  auto g = Grid(-0.5, -0.5, 6.5, 4.5, 0.05);
+  Rect(g, -0.1, -0.1, 6.1, 4.1, CellState::kOccupied);
+  Rect(g, 0.0, 0.0, 6.0, 4.0, CellState::kFree);
+  const FootprintChecker checker(g, 0.165);
+  occupancy::GridGeometry fine = g.geometry;
+  fine.resolution = 0.025;
+  fine.width *= 2;
+  fine.height *= 2;
+  occupancy::PortCoverage cleaned(fine, 0.3);
+  // Lanes 0.3 m apart stopping 0.2 m short of every wall: a strip along all 20 m of wall.
+  for (double y = 0.35; y <= 3.65; y += 0.3) {
+    cleaned.Break();
+    for (double x = 0.35; x <= 5.65; x += 0.01) cleaned.AddPose({x, y, 0.0});
+  }
+  LeftoverSweepOptions o;
+  double gain = 0.0;
+  for (auto _ : state) {
+    const SweepPlan p = PlanLeftoverSweep(g, checker, cleaned, {3.0, 2.0}, {}, o);
+    gain = p.gain_m2;
+    benchmark::DoNotOptimize(p.path.data());
+  }
+  state.counters["gain_m2"] = gain;
+}
+BENCHMARK(BM_LeftoverSweep)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace meander::planner

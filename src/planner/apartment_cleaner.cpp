@@ -47,6 +47,9 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
   time_limit_ = config.cleaner.max_sim_time;
+  // The way back is followed closely (it may lead between chair legs): the sweeps' look-ahead.
+  retrace_follower_ = config.follower;
+  retrace_follower_.lookahead = config.cleaner.sweep_lookahead;
   config_.candidates.lane_distance = config_.part.lane_distance;
   dock_ = filter_.Estimate();
   occupancy::GridGeometry g;
@@ -182,13 +185,20 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
   double since_scan = 0.0, since_correction = 0.0;
   // A generous cycle limit: the path at speed, three times over, plus turns.
   const int limit = int(3.0 * PathLength(path) / (config_.follower.speed * robot_.CycleTime())) + 2000;
+  int recoveries = 0, hold = 0;  // bumps against a hugged wall gone on from; cycles the shift is held
+  double held_shift = 0.0;
   for (int cycle = 0; !follower.done(); ++cycle) {
     if (OutOfTime() || cycle > limit) return false;
     if (hug_edges) {
       // Only while tracking: a shift carried through a turn on the spot would point elsewhere.
-      follower.SetLateralShift(follower.tracking()
-                                   ? EdgeShift(robot_.ReadRanges(), follower.lateral_shift(), follower.lateral_offset())
-                                   : 0.0);
+      if (!follower.tracking()) {
+        follower.SetLateralShift(0.0);
+      } else if (hold > 0) {
+        --hold;
+        follower.SetLateralShift(held_shift);
+      } else {
+        follower.SetLateralShift(EdgeShift(robot_.ReadRanges(), follower.lateral_shift(), follower.lateral_offset()));
+      }
     }
     const WheelOdometry odo = robot_.Step(follower.Step(filter_.Estimate()));
     filter_.Predict(odo, filter_.options().k_odo);
@@ -202,6 +212,16 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
       MarkContact(odo.ds_left + odo.ds_right >= 0.0 ? 0.0 : kPi);
       occupancy_.InsertScan(filter_.Estimate(), robot_.ReadRanges());
       Cycle(on_cycle);
+      const double shift = follower.lateral_shift();
+      if (hug_edges && follower.tracking() && std::abs(shift) > 0.005 && recoveries < config_.cleaner.hug_recoveries) {
+        // The body touched the wall it was pulled toward (beam noise, a skirting the beams
+        // miss): step back and go on a few centimetres further off, instead of giving up the sweep.
+        ++recoveries;
+        BackOff(on_cycle);
+        held_shift = shift - std::copysign(std::min(std::abs(shift), 0.03), shift);
+        hold = 30;
+        continue;
+      }
       return false;
     }
     if (since_scan >= config_.cleaner.scan_spacing) {
@@ -287,9 +307,17 @@ std::vector<Eigen::Vector2d> ApartmentCleaner::TrailBack(double length) const {
 
 std::vector<Eigen::Vector2d> ApartmentCleaner::Retrace(double length) const {
   std::vector<Eigen::Vector2d> back;
+  if (estimated_path_.empty()) return back;
+  // The path's last centimetres are usually a back-off from a bump: retracing them would drive
+  // into the contact again, so the way back starts beyond 0.1 m from here.
+  const Eigen::Vector2d here = estimated_path_.back().position();
+  back.push_back(here);
+  bool left = false;
   double len = 0.0;
   for (auto it = estimated_path_.rbegin(); it != estimated_path_.rend() && len < length; ++it) {
-    if (!back.empty() && (it->position() - back.back()).norm() < 0.05) continue;
+    left = left || (it->position() - here).norm() >= 0.1;
+    if (!left) continue;
+    if ((it->position() - back.back()).norm() < 0.05) continue;
     if (!back.empty()) len += (it->position() - back.back()).norm();
     back.push_back(it->position());
   }
@@ -494,14 +522,16 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     }
     if (!chosen && stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
       // Nothing reachable from here (a lane or a bump left the body in a corner of its own
-      // belief, under a table, say): back along the trail it drove, 1 m, then 2, 4, ... (at last
-      // to the dock), and decide again from there.
+      // belief, among the legs of a chair, say): back out the way it came, 1 m, then 2 (the
+      // exact way, loops and all: a trail with loops cut may cut through the legs), then along
+      // the trail toward the dock, 4, 8, ... m, and decide again from there.
       const double backup = std::ldexp(1.0, stuck_);
       ++stuck_;
-      const std::vector<Eigen::Vector2d> back = TrailBack(backup);
+      const bool retrace = stuck_ <= 2;
+      const std::vector<Eigen::Vector2d> back = retrace ? Retrace(backup) : TrailBack(backup);
       if (back.size() >= 2) {
         status_.mode = CleanerMode::kTransit;
-        Follow(back, std::nullopt, on_cycle);
+        Follow(back, std::nullopt, on_cycle, retrace ? &retrace_follower_ : nullptr);
         continue;
       }
     }
@@ -566,6 +596,8 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     rec.predicted_gain_m2 = cand.gain_m2;
     if (!RunPart(spec, on_cycle, rec, max_lanes)) Drop(cand.start, config_.cleaner.max_drops);
     stuck_ = 0;
+    // The strips this part left along walls and furniture, while the estimate is fresh.
+    if (config_.cleaner.local_sweeps > 0) SweepUp(plan_to, on_cycle, true);
   }
 
   if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
@@ -594,7 +626,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     if (retraced < 3) {
       const std::vector<Eigen::Vector2d> back = Retrace(0.5 * std::ldexp(1.0, retraced++));
       if (back.size() >= 2) {
-        Follow(back, std::nullopt, on_cycle);
+        Follow(back, std::nullopt, on_cycle, &retrace_follower_);
         --attempt;  // a retrace is not an attempt at the way home
         continue;
       }
@@ -610,7 +642,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 
 void ApartmentCleaner::SweepUp(
     const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
-    const std::function<void(const CleanerStatus&)>& on_cycle) {
+    const std::function<void(const CleanerStatus&)>& on_cycle, bool local) {
   // No part fits any more: what is left lies along walls and furniture, in corners and passages
   // narrower than a lane. Sweep paths over it (PlanLeftoverSweep on the robot's own maps, bumper
   // contacts as obstacles), each reached by an OMPL transit when it starts beyond a short drive.
@@ -633,25 +665,28 @@ void ApartmentCleaner::SweepUp(
       for (const Eigen::Vector2d& t : sp.targets)
         if (UncleanedQuarters(*fine_cleaned_, t, res) > 0) abandoned_.push_back(t);
   };
-  for (int sweep = 0; sweep < config_.cleaner.max_sweeps && fruitless < config_.cleaner.max_fruitless_sweeps &&
-                      !OutOfTime();
+  const int max_sweeps = local ? config_.cleaner.local_sweeps : config_.cleaner.max_sweeps;
+  for (int sweep = 0; sweep < max_sweeps && fruitless < config_.cleaner.max_fruitless_sweeps && !OutOfTime();
        ++sweep) {
     if (bumped_) BackOff(on_cycle);
     const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), 0);
     const FootprintChecker checker(grid, config_.robot.radius());
     const Pose2 est = filter_.Estimate();
     const SweepPlan sp = PlanLeftoverSweep(grid, checker, *fine_cleaned_, est.position(), abandoned_, config_.sweep);
+    // Between parts only what lies right here (the next part's choice is the planner's business).
+    if (local && (!sp.ok() || sp.approach_m > config_.cleaner.local_sweep_approach ||
+                  sp.gain_m2 < config_.cleaner.local_sweep_gain))
+      return;
     if (!sp.ok() && std::isinf(sp.approach_m) && unstuck < 3) {
       // No station near the estimate (a bump left the body against something): back the way it came.
       const std::vector<Eigen::Vector2d> back = Retrace(0.5 * (unstuck + 1));
       ++unstuck;
       if (back.size() >= 2) {
         status_.mode = CleanerMode::kTransit;
-        Follow(back, std::nullopt, on_cycle);
+        Follow(back, std::nullopt, on_cycle, &retrace_follower_);
         continue;
       }
     }
-    if (getenv("MEANDER_DEBUG")) fprintf(stderr, "sweep %d t %.0f ok %d start %.2f %.2f gain %.3f appr %.2f fruitless %d\n", sweep, robot_.Now(), sp.ok(), sp.ok() ? sp.path.front().x() : 0.0, sp.ok() ? sp.path.front().y() : 0.0, sp.gain_m2, sp.approach_m, fruitless);
     if (!sp.ok()) break;
     unstuck = 0;
     const double before = fine_cleaned_->CleanedArea();
@@ -660,14 +695,13 @@ void ApartmentCleaner::SweepUp(
     bool there = true;
     if (sp.approach_m > config_.sweep.max_approach) {
       const TransitResult p = plan_to(checker, est.position(), start);
-      if (getenv("MEANDER_DEBUG")) fprintf(stderr, "   plan ok %d from %.2f %.2f\n", p.ok(), est.x, est.y);
       if (!p.ok() && no_path < 3) {
         // Perhaps only from here (a corner too tight for the transit margin): back along the
         // trail and plan again before the targets are given up.
         ++no_path;
         const std::vector<Eigen::Vector2d> back = Retrace(0.25 * std::ldexp(1.0, no_path));
         if (back.size() >= 2) {
-          Follow(back, std::nullopt, on_cycle);
+          Follow(back, std::nullopt, on_cycle, &retrace_follower_);
           continue;
         }
       }
@@ -685,7 +719,6 @@ void ApartmentCleaner::SweepUp(
           sp.path.size() == 1 ? std::optional<double>(WrapAngle(filter_.Estimate().theta + kPi)) : std::nullopt;
       there = Follow(sp.path, heading, on_cycle, &sweep_follower, false, config_.cleaner.hug_edges);
     }
-    if (getenv("MEANDER_DEBUG")) fprintf(stderr, "   there %d bumped %d est %.2f %.2f gained %.3f\n", there, bumped_, filter_.Estimate().x, filter_.Estimate().y, fine_cleaned_->CleanedArea() - before);
     abandon(sp, there || !bumped_);
     fruitless = fine_cleaned_->CleanedArea() - before < config_.sweep.min_gain ? fruitless + 1 : 0;
   }

@@ -108,7 +108,12 @@ struct ApartmentCleanerOptions {
   // furniture, corners, narrow passages) before going home; at most max_sweeps sweeps per run.
   bool sweeps = true;
   int max_sweeps = 400;
-  int max_fruitless_sweeps = 6;  // sweeping ends after this many in a row that clean less than sweep.min_gain
+  int max_fruitless_sweeps = 6;
+  // After each part, up to local_sweeps sweeps of the floor it left right beside it (starting
+  // within local_sweep_approach, worth local_sweep_gain), while the estimate is fresh. 0: off.
+  int local_sweeps = 0;
+  double local_sweep_approach = 0.5;  // [m]
+  double local_sweep_gain = 0.2;      // [m^2]  // sweeping ends after this many in a row that clean less than sweep.min_gain
   double sweep_lookahead = 0.1;  // [m] pure-pursuit look-ahead on sweep paths (they hug walls)
   double sweep_bump_radius = 0.4;  // [m] a sweep stopped by the bumper leaves its targets this near
   // On sweeps, a wall the side beams (±90°, ±60°) see parallel within reach pulls the body to
@@ -117,6 +122,7 @@ struct ApartmentCleanerOptions {
   bool hug_edges = true;
   double edge_clearance = 0.01;  // [m]
   double edge_reach = 0.12;      // [m]
+  int hug_recoveries = 0;        // bumps against a hugged wall a sweep goes on from (further off); 0: a bump ends the sweep
 
   template <class V>
   void Visit(V& v) {
@@ -160,9 +166,13 @@ struct ApartmentCleanerOptions {
     v("tight_margin", tight_margin, -0.15, 0.5, "transit margin when nothing is reachable with transit.margin [m] (-0.04)");
     v("sweeps", sweeps, "sweep up the floor the parts left (along walls, corners, passages) before going home (on)");
     v("max_sweeps", max_sweeps, 0, 100000, "sweeps per run at most (400)");
+    v("local_sweeps", local_sweeps, 0, 1000, "sweeps after each part of the floor it left beside it (0: off)");
+    v("local_sweep_approach", local_sweep_approach, 0.0, 10.0, "a sweep after a part starts at most this far away [m] (0.5)");
+    v("local_sweep_gain", local_sweep_gain, 0.0, 100.0, "a sweep after a part cleans at least this [m^2] (0.2)");
     v("max_fruitless_sweeps", max_fruitless_sweeps, 1, 100000, "sweeping ends after this many sweeps in a row that clean less than sweep.min_gain (6)");
     v("hug_edges", hug_edges, "on sweeps the side beams pull the body close to walls seen parallel (on)");
     v("edge_clearance", edge_clearance, 0.0, 0.3, "body clearance to the wall when hugging edges on sweeps [m] (0.01)");
+    v("hug_recoveries", hug_recoveries, 0, 1000, "bumps against a hugged wall a sweep goes on from, 3 cm further off (0: off; 4 cleaned a little more but led the body under chairs it could not leave)");
     v("edge_reach", edge_reach, 0.0, 0.5, "largest sideways shift off the sweep path toward a wall [m] (0.12)");
     v("sweep_bump_radius", sweep_bump_radius, 0.0, 5.0, "a sweep the bumper stopped leaves its uncleaned targets this near [m] (0.4)");
     v("sweep_lookahead", sweep_lookahead, 0.02, 2.0, "pure-pursuit look-ahead on sweep paths [m] (0.1)");
@@ -280,8 +290,9 @@ class ApartmentCleaner {
   // The estimated path back toward the dock (TrailHome), cut after `length` metres.
   std::vector<Eigen::Vector2d> TrailBack(double length) const;
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
+  // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
-               const std::function<void(const CleanerStatus&)>& on_cycle);
+               const std::function<void(const CleanerStatus&)>& on_cycle, bool local = false);
   bool OutOfTime() const;
   // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
@@ -322,6 +333,7 @@ class ApartmentCleaner {
   double time_limit_ = 0.0;  // [s] max_sim_time, and return_time more for the way home
   std::vector<Eigen::Vector2d> explored_;  // exploration goals so far
   std::vector<Eigen::Vector2d> abandoned_;  // sweep targets that sweeps did not get
+  PathFollowerOptions retrace_follower_;    // following the way back (Retrace)
   int explorations_ = 0;
   Pose2 dock_;
   Pose2 last_mark_;
