@@ -47,9 +47,9 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
   time_limit_ = config.cleaner.max_sim_time;
-  // The way back is followed closely (it may lead between chair legs): the sweeps' look-ahead.
-  retrace_follower_ = config.follower;
-  retrace_follower_.lookahead = config.cleaner.sweep_lookahead;
+  // Sweeps and the way back are followed closely (they hug walls, lead between chair legs).
+  close_follower_ = config.follower;
+  close_follower_.lookahead = config.cleaner.sweep_lookahead;
   config_.candidates.lane_distance = config_.part.lane_distance;
   dock_ = filter_.Estimate();
   occupancy::GridGeometry g;
@@ -318,7 +318,7 @@ std::vector<Eigen::Vector2d> ApartmentCleaner::Retrace(double length) const {
     left = left || (it->position() - here).norm() >= 0.1;
     if (!left) continue;
     if ((it->position() - back.back()).norm() < 0.05) continue;
-    if (!back.empty()) len += (it->position() - back.back()).norm();
+    len += (it->position() - back.back()).norm();
     back.push_back(it->position());
   }
   return back;
@@ -531,7 +531,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       const std::vector<Eigen::Vector2d> back = retrace ? Retrace(backup) : TrailBack(backup);
       if (back.size() >= 2) {
         status_.mode = CleanerMode::kTransit;
-        Follow(back, std::nullopt, on_cycle, retrace ? &retrace_follower_ : nullptr);
+        Follow(back, std::nullopt, on_cycle, retrace ? &close_follower_ : nullptr);
         continue;
       }
     }
@@ -626,7 +626,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     if (retraced < 3) {
       const std::vector<Eigen::Vector2d> back = Retrace(0.5 * std::ldexp(1.0, retraced++));
       if (back.size() >= 2) {
-        Follow(back, std::nullopt, on_cycle, &retrace_follower_);
+        Follow(back, std::nullopt, on_cycle, &close_follower_);
         --attempt;  // a retrace is not an attempt at the way home
         continue;
       }
@@ -646,8 +646,6 @@ void ApartmentCleaner::SweepUp(
   // No part fits any more: what is left lies along walls and furniture, in corners and passages
   // narrower than a lane. Sweep paths over it (PlanLeftoverSweep on the robot's own maps, bumper
   // contacts as obstacles), each reached by an OMPL transit when it starts beyond a short drive.
-  PathFollowerOptions sweep_follower = config_.follower;
-  sweep_follower.lookahead = config_.cleaner.sweep_lookahead;
   int unstuck = 0, fruitless = 0, no_path = 0;
   // Targets a sweep should have cleaned and did not are left: all of them when it ran to its end
   // (or could not be planned), those near the bump when the bumper stopped it, and all of them
@@ -683,7 +681,7 @@ void ApartmentCleaner::SweepUp(
       ++unstuck;
       if (back.size() >= 2) {
         status_.mode = CleanerMode::kTransit;
-        Follow(back, std::nullopt, on_cycle, &retrace_follower_);
+        Follow(back, std::nullopt, on_cycle, &close_follower_);
         continue;
       }
     }
@@ -696,12 +694,12 @@ void ApartmentCleaner::SweepUp(
     if (sp.approach_m > config_.sweep.max_approach) {
       const TransitResult p = plan_to(checker, est.position(), start);
       if (!p.ok() && no_path < 3) {
-        // Perhaps only from here (a corner too tight for the transit margin): back along the
-        // trail and plan again before the targets are given up.
+        // Perhaps only from here (a corner too tight for the transit margin): back out the way
+        // it came and plan again before the targets are given up.
         ++no_path;
         const std::vector<Eigen::Vector2d> back = Retrace(0.25 * std::ldexp(1.0, no_path));
         if (back.size() >= 2) {
-          Follow(back, std::nullopt, on_cycle, &retrace_follower_);
+          Follow(back, std::nullopt, on_cycle, &close_follower_);
           continue;
         }
       }
@@ -710,14 +708,14 @@ void ApartmentCleaner::SweepUp(
     } else {
       std::vector<Eigen::Vector2d> way{est.position()};
       way.insert(way.end(), sp.approach.begin(), sp.approach.end());
-      there = Follow(way, std::nullopt, on_cycle, &sweep_follower);
+      there = Follow(way, std::nullopt, on_cycle, &close_follower_);
     }
     if (there) {
       status_.mode = CleanerMode::kSweep;
       // A single station: a turn on the spot sweeps its disk.
       const std::optional<double> heading =
           sp.path.size() == 1 ? std::optional<double>(WrapAngle(filter_.Estimate().theta + kPi)) : std::nullopt;
-      there = Follow(sp.path, heading, on_cycle, &sweep_follower, false, config_.cleaner.hug_edges);
+      there = Follow(sp.path, heading, on_cycle, &close_follower_, false, config_.cleaner.hug_edges);
     }
     abandon(sp, there || !bumped_);
     fruitless = fine_cleaned_->CleanedArea() - before < config_.sweep.min_gain ? fruitless + 1 : 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <utility>
 
 namespace meander::planner {
 namespace {
@@ -184,9 +185,11 @@ class SweepGrid {
   std::vector<float> cost_;
   std::vector<long> parent_;
   std::vector<size_t> touched_;
+  std::vector<size_t> taken_;  // target cells covered since the last TakeCovered, in order
 
  public:
-  std::vector<size_t> taken_;  // target cells covered so far, in order
+  // The target cells covered since the last call, in order; starts afresh.
+  std::vector<size_t> TakeCovered() { return std::exchange(taken_, {}); }
 };
 
 // Drops the points between collinear steps: the follower gets corners, not 5 cm hops.
@@ -303,7 +306,7 @@ SweepPlan PlanLeftoverSweep(const occupancy::OccupancyGrid2D& belief, const Foot
     }
     size_t covered = 0;
     double length = 0.0;
-    grid.taken_.clear();
+    grid.TakeCovered();  // what earlier, too small walks took stays taken, but is not this plan's
     std::vector<Eigen::Vector2d> pts = Walk(grid, first.back(), o, &covered, &length);
     const double gain = double(covered) * 0.25 * g.cell_area();
     if (gain < o.min_gain) continue;
@@ -315,7 +318,7 @@ SweepPlan PlanLeftoverSweep(const occupancy::OccupancyGrid2D& belief, const Foot
     plan.approach_m = approach;
     plan.gain_m2 = gain;
     plan.length_m = length;
-    for (size_t i : grid.taken_) plan.targets.push_back(g.CellCenter(i));
+    for (size_t i : grid.TakeCovered()) plan.targets.push_back(g.CellCenter(i));
     return plan;
   }
   return plan;

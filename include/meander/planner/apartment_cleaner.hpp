@@ -333,7 +333,7 @@ class ApartmentCleaner {
   double time_limit_ = 0.0;  // [s] max_sim_time, and return_time more for the way home
   std::vector<Eigen::Vector2d> explored_;  // exploration goals so far
   std::vector<Eigen::Vector2d> abandoned_;  // sweep targets that sweeps did not get
-  PathFollowerOptions retrace_follower_;    // following the way back (Retrace)
+  PathFollowerOptions close_follower_;      // sweeps and the way back (Retrace): sweep_lookahead
   int explorations_ = 0;
   Pose2 dock_;
   Pose2 last_mark_;
