@@ -10,6 +10,7 @@
 #include "meander/control/lane_controller.hpp"
 #include "meander/homing/min_warp_options.hpp"
 #include "meander/localization/particle_filter_options.hpp"
+#include "meander/localization/wheel_calibration.hpp"
 #include "meander/meander/meander_part_options.hpp"
 #include "meander/planner/apartment_cleaner.hpp"
 #include "meander/sim/noise_model_homing.hpp"
@@ -29,6 +30,7 @@ struct AppConfig {
   sim::SimulatedRobotOptions sim;               // wheel noise, cycle (§5.2)
   sim::NoiseModelHomingOptions homing_noise;    // §5.4
   localization::ParticleFilterOptions filter;   // §3
+  localization::WheelCalibrationOptions wheel_calibration;  // learned wheel scale (clean runs)
   topomap::LandmarkSelectorOptions landmarks;   // §8.2
   control::LaneControllerOptions control;       // §4.2
   meander::MeanderPartOptions part;             // §4.1, §8.2
@@ -50,6 +52,7 @@ struct AppConfig {
     s.push_back(MakeOptionSection("sim", sim));
     s.push_back(MakeOptionSection("homing_noise", homing_noise));
     s.push_back(MakeOptionSection("filter", filter));
+    s.push_back(MakeOptionSection("wheel_calibration", wheel_calibration));
     s.push_back(MakeOptionSection("landmarks", landmarks));
     s.push_back(MakeOptionSection("control", control));
     s.push_back(MakeOptionSection("part", part));

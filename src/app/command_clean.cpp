@@ -94,6 +94,7 @@ void RegisterCleanCommand(CLI::App& app) {
     c.cleaner.objective = config.objective;
     c.cleaner.follower = config.follower;
     c.cleaner.sweep = config.sweep;
+    c.cleaner.wheel_calibration = config.wheel_calibration;
     c.cleaner.cleaner = config.cleaner;
     c.sim = config.sim;
     c.range = config.range;
@@ -216,6 +217,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"turns", r.turns},
         {"turn_angle_rad", r.turn_angle_rad},
         {"dock_error_m", r.dock_error_m},
+        {"wheel_scale", r.wheel_scale},
         {"returned_home", r.returned_home},
         {"collisions", r.collisions},
         {"planner_decisions", r.decisions.size()},

@@ -2,14 +2,17 @@
 
 #include <cmath>
 #include <deque>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <variant>
 
+#include "meander/core/angles.hpp"
 #include "meander/core/error.hpp"
 #include "meander/core/options.hpp"
 #include "meander/localization/odometry_model.hpp"
 #include "meander/localization/resampling.hpp"
+#include "meander/localization/wheel_calibration.hpp"
 
 namespace meander::localization {
 namespace {
@@ -63,6 +66,7 @@ struct ParticleFilter::Impl {
   double axle = 0.0;
   Rng rng;
   std::deque<StepRecord> history;  // consecutive ids; back() is the current step
+  std::optional<WheelCalibration> calibration;  // off unless enabled (the paper's filter has none)
 
   Impl(const ParticleFilterOptions& o, double a, Rng r) : options(o), axle(a), rng(r) {}
 
@@ -90,7 +94,7 @@ struct ParticleFilter::Impl {
       }
     } else {
       const auto& r = std::get<RangeCorrection>(c.data);
-      AddRangeLogWeights(cloud, r.scan, r.wall, options.sigma_range, options.range_max, lw);
+      AddRangeLogWeights(cloud, r.scan, r.wall, options.sigma_range, options.range_max, options.range_gate, lw);
     }
     const std::vector<double> w = NormalizeLogWeights(lw);
     cloud = LowVarianceResample(cloud, w, c.u);
@@ -104,6 +108,7 @@ struct ParticleFilter::Impl {
                               " not in history [" + std::to_string(history.front().id) + ", " +
                               std::to_string(history.back().id) + "]");
     c.u = rng.Uniform();
+    const double heading_before = history.back().corrected.Estimate().theta;
     Apply(c, rec->corrected);
     rec->corrections.push_back(std::move(c));
     // Replay (§3.6): the later steps' predictions with their stored draws, and their own
@@ -116,6 +121,8 @@ struct ParticleFilter::Impl {
       cur.corrected = cur.predicted;
       for (const Correction& later : cur.corrections) Apply(later, cur.corrected);
     }
+    if (calibration)
+      calibration->ObserveCorrection(AngleDiff(history.back().corrected.Estimate().theta, heading_before));
   }
 };
 
@@ -136,6 +143,10 @@ StepId ParticleFilter::Predict(double ds_left, double ds_right, double k_odo) {
   Impl& im = *impl_;
   if (!(k_odo >= 0.0) || !std::isfinite(ds_left) || !std::isfinite(ds_right))
     throw std::invalid_argument("ParticleFilter::Predict: k_odo must be >= 0, distances finite");
+  if (im.calibration) {
+    im.calibration->Apply(ds_left, ds_right);
+    im.calibration->AddTravel(ds_left, ds_right);
+  }
   StepRecord rec;
   rec.id = im.history.back().id + 1;
   rec.ds_left = ds_left;
@@ -201,6 +212,12 @@ void ParticleFilter::SetCloud(ParticleCloud cloud) {
   cloud.NormalizeWeights();
   impl_->StartFrom(std::move(cloud), step());
 }
+
+void ParticleFilter::EnableWheelCalibration(const WheelCalibrationOptions& options) {
+  impl_->calibration.emplace(options, impl_->axle);
+}
+
+double ParticleFilter::wheel_scale() const { return impl_->calibration ? impl_->calibration->scale() : 0.0; }
 
 const ParticleFilterOptions& ParticleFilter::options() const { return impl_->options; }
 

@@ -21,12 +21,14 @@ double ExpectedRange(const Pose2& pose, double bearing, const WallLine& wall, do
 }
 
 void AddRangeLogWeights(const ParticleCloud& current, const RangeScan& scan, const WallLine& wall,
-                        double sigma_range, double range_max, std::span<double> log_weights) {
+                        double sigma_range, double range_max, double gate, std::span<double> log_weights) {
   assert(log_weights.size() == static_cast<size_t>(current.size()));
   const double inv_var = 1.0 / (sigma_range * sigma_range);
   const std::span<const Particle> ps = current.particles();
+  const Pose2 mean = current.Estimate();
   for (const RangeReading& r : scan.readings) {
     if (!r.hit || !std::isfinite(r.range)) continue;
+    if (gate > 0.0 && std::abs(r.range - ExpectedRange(mean, r.bearing, wall, range_max)) > gate) continue;
     for (size_t i = 0; i < ps.size(); ++i) {
       const double e = r.range - ExpectedRange(ps[i].pose(), r.bearing, wall, range_max);
       log_weights[i] -= 0.5 * e * e * inv_var;

@@ -47,6 +47,7 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
   time_limit_ = config.cleaner.max_sim_time;
+  if (config.cleaner.calibrate_wheels) filter_.EnableWheelCalibration(config.wheel_calibration);
   // Sweeps and the way back are followed closely (they hug walls, lead between chair legs).
   close_follower_ = config.follower;
   close_follower_.lookahead = config.cleaner.sweep_lookahead;

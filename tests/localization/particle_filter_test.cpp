@@ -137,7 +137,7 @@ TEST(ParticleFilter, LateCorrectionKeepsLaterOnes) {
   for (int s = 11; s <= 12; ++s) ref.Predict(ref.cloud, 0.01, 0.01, o.k_odo, zs[static_cast<size_t>(s - 1)]);
   std::vector<double> lw(static_cast<size_t>(ref.cloud.size()));
   for (int i = 0; i < ref.cloud.size(); ++i) lw[static_cast<size_t>(i)] = std::log(ref.cloud[i].w);
-  AddRangeLogWeights(ref.cloud, scan, wall, o.sigma_range, o.range_max, lw);
+  AddRangeLogWeights(ref.cloud, scan, wall, o.sigma_range, o.range_max, o.range_gate, lw);
   ref.cloud = LowVarianceResample(ref.cloud, NormalizeLogWeights(lw), u_range);
   ExpectSameCloud(f.cloud(), ref.cloud);
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -43,11 +44,35 @@ TEST(RangeCorrection, PullsLateralOffsetAndHeadingTowardTheTruth) {
     scan.readings.push_back({b, ExpectedRange(truth, b, kWallAtY05, 1.0), true});
   scan.readings.push_back({0.0, 0.0, false});  // a miss is ignored
   std::vector<double> lw(500, 0.0);
-  AddRangeLogWeights(cur, scan, kWallAtY05, 0.01, 1.0, lw);
+  AddRangeLogWeights(cur, scan, kWallAtY05, 0.01, 1.0, 0.0, lw);
   const ParticleCloud out = LowVarianceResample(cur, NormalizeLogWeights(lw), rng.Uniform());
   EXPECT_LT(std::abs(out.Estimate().y - truth.y), 0.01);
   EXPECT_LT(std::abs(out.Estimate().theta - truth.theta), 0.02);
   EXPECT_LT(out.PositionCovariance()(1, 1), 0.1 * cur.PositionCovariance()(1, 1));
+}
+
+TEST(RangeCorrection, GateIgnoresReadingsOfSomethingElseThanTheWall) {
+  // A chair leg 0.25 m in front of the wall: with the gate the reading changes no weight, without
+  // it the cloud is dragged toward poses that would see the wall that near.
+  const Pose2 truth{0.0, 0.0, 0.0};
+  Rng rng(4);
+  std::vector<Particle> ps;
+  for (int i = 0; i < 300; ++i) ps.push_back({0.02 * rng.Normal(), 0.02 * rng.Normal(), 0.05 * rng.Normal(), 1.0 / 300});
+  const ParticleCloud cur(std::move(ps));
+  RangeScan scan;
+  scan.readings.push_back({kPi / 2 - 0.5, ExpectedRange(truth, kPi / 2 - 0.5, kWallAtY05, 1.0) - 0.25, true});
+  std::vector<double> gated(300, 0.0), open(300, 0.0);
+  AddRangeLogWeights(cur, scan, kWallAtY05, 0.01, 1.0, 0.05, gated);
+  AddRangeLogWeights(cur, scan, kWallAtY05, 0.01, 1.0, 0.0, open);
+  for (double v : gated) EXPECT_EQ(v, 0.0);
+  const ParticleCloud dragged = LowVarianceResample(cur, NormalizeLogWeights(open), rng.Uniform());
+  EXPECT_GT(std::abs(dragged.Estimate().y - cur.Estimate().y) + std::abs(dragged.Estimate().theta - cur.Estimate().theta), 0.02);
+  // A reading within the gate still corrects.
+  RangeScan near;
+  near.readings.push_back({kPi / 2 - 0.5, ExpectedRange({0.0, 0.02, 0.0}, kPi / 2 - 0.5, kWallAtY05, 1.0), true});
+  std::vector<double> lw(300, 0.0);
+  AddRangeLogWeights(cur, near, kWallAtY05, 0.01, 1.0, 0.05, lw);
+  EXPECT_GT(*std::max_element(lw.begin(), lw.end()) - *std::min_element(lw.begin(), lw.end()), 1.0);
 }
 
 }  // namespace

@@ -50,6 +50,7 @@ struct CleaningRunResult {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double dock_error_m = 0.0;                // true final position vs the dock
+  double wheel_scale = 0.0;                 // the differential wheel scale the filter learned (robot side)
   bool returned_home = false;
   int collisions = 0;
   int turns = 0;                            // turns on the spot (true path, heading change > 45° without moving)

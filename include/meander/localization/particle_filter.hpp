@@ -24,6 +24,7 @@
 #include "meander/localization/particle_cloud.hpp"
 #include "meander/localization/particle_filter_options.hpp"
 #include "meander/localization/range_correction.hpp"
+#include "meander/localization/wheel_calibration.hpp"
 
 namespace meander::localization {
 
@@ -78,6 +79,12 @@ class ParticleFilter {
   // Replaces the belief by a given cloud (e.g. the start of a part planned from a map node;
   // clears the history). The cloud's size must be num_particles.
   void SetCloud(ParticleCloud cloud);
+
+  // From now on the filter learns the wheels' differential scale error from its own corrections
+  // and predicts with it (WheelCalibration; kept across Reset and SetCloud: it is the robot's
+  // knowledge of its wheels, not of its pose).
+  void EnableWheelCalibration(const WheelCalibrationOptions& options);
+  double wheel_scale() const;  // the differential scale now applied (0 when not enabled)
 
   const ParticleFilterOptions& options() const;
 

@@ -28,8 +28,9 @@ double ExpectedRange(const Pose2& pose, double bearing, const WallLine& wall, do
 
 // Adds Σ_beams −½((r − r̂_i)/σ_R)² to log_weights[i] for every reading with hit == true and a
 // finite range. Other readings are ignored (the caller passes only the beams on the wall side,
-// §3.4).
+// §3.4), and so is, when gate > 0, a reading further than gate from the one expected at the
+// cloud's mean pose: it saw something other than the wall.
 void AddRangeLogWeights(const ParticleCloud& current, const RangeScan& scan, const WallLine& wall,
-                        double sigma_range, double range_max, std::span<double> log_weights);
+                        double sigma_range, double range_max, double gate, std::span<double> log_weights);
 
 }  // namespace meander::localization

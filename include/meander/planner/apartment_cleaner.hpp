@@ -123,6 +123,13 @@ struct ApartmentCleanerOptions {
   double edge_clearance = 0.01;  // [m]
   double edge_reach = 0.12;      // [m]
   int hug_recoveries = 0;        // bumps against a hugged wall a sweep goes on from (further off); 0: a bump ends the sweep
+  // The filter learns the wheels' differential scale error from its corrections
+  // (localization::WheelCalibration): without it the paper's η = ∓0.025 turns the estimate by
+  // 0.16 rad per metre wherever corrections are sparse (transits, sweeps, retraces). Off: it
+  // learns the scale well (0.017-0.031 for the true 0.025) and gains 3-4 points on the family
+  // apartment, but on apartment_a 3 of 6 seeds then never left the first room (20 %), a cause
+  // not yet found (docs/RESULTS.md, session 4).
+  bool calibrate_wheels = false;
 
   template <class V>
   void Visit(V& v) {
@@ -176,6 +183,7 @@ struct ApartmentCleanerOptions {
     v("edge_reach", edge_reach, 0.0, 0.5, "largest sideways shift off the sweep path toward a wall [m] (0.12)");
     v("sweep_bump_radius", sweep_bump_radius, 0.0, 5.0, "a sweep the bumper stopped leaves its uncleaned targets this near [m] (0.4)");
     v("sweep_lookahead", sweep_lookahead, 0.02, 2.0, "pure-pursuit look-ahead on sweep paths [m] (0.1)");
+    v("calibrate_wheels", calibrate_wheels, "the filter learns the wheels' differential scale error from its corrections (off: see docs/RESULTS.md)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -191,6 +199,7 @@ struct ApartmentCleanerConfig {
   AreaVsTransitOptions objective;
   PathFollowerOptions follower;
   LeftoverSweepOptions sweep;
+  localization::WheelCalibrationOptions wheel_calibration;
   ApartmentCleanerOptions cleaner;
 };
 
