@@ -536,6 +536,19 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
         continue;
       }
     }
+    if (!chosen && fresh_starts_ < config_.cleaner.fresh_starts) {
+      // Everything here failed: every candidate dropped after bumps, every exploration goal
+      // used, the backups along the trail driven (measured: apartment_a's living room, table and
+      // four chairs, transit after transit bumping legs the beams miss, the door 1.5 m away and
+      // known free, the run over at 20 %). The backups have brought the body elsewhere, so the
+      // failures are forgotten once and everything is tried again from here.
+      ++fresh_starts_;
+      dropped_.clear();
+      explored_.clear();
+      explorations_ = 0;
+      stuck_ = 0;
+      continue;
+    }
     if (!chosen) break;
 
     const PartCandidate cand = chosen->candidate;

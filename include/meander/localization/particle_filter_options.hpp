@@ -14,10 +14,9 @@ struct ParticleFilterOptions {
   // expected at the cloud's mean pose. The paper's wall is a clean wall; in an apartment the side
   // beams of a lane along a "wall" also hit chair legs, plinths and furniture beside it, and one
   // such reading against σ_R = 1 cm drags the cloud to whatever heading explains it (heading
-  // errors up to 1.4 rad after one lane were seen). 0 (the paper's filter): no gate. 0.05 m
-  // raised the noise-model coverage by 4.5-6.4 points but lowered min-warping's on 5 seeds
-  // (docs/RESULTS.md, session 4), so it is not the default.
-  double range_gate = 0.0;
+  // errors up to 1.4 rad after one lane were seen). 0: no gate (the paper's filter; on its clean
+  // wall the gate changes the §8 measures only in the fourth digit, docs/RESULTS.md session 4).
+  double range_gate = 0.05;
   double range_max = 1.0;           // [m] sensor maximum range: expected reading of a beam that misses the wall (§5.2)
   // The caller (meander part) applies a range correction after every n-th prediction on the
   // first lane (§3.4: "approximately every 10th prediction step").
@@ -41,7 +40,7 @@ struct ParticleFilterOptions {
     v("sigma_home", sigma_home, 1e-3, 10.0, "home vector angle sigma [rad], kappa = 1/sigma^2 (§5.4: 0.1)");
     v("sigma_compass", sigma_compass, 1e-3, 10.0, "compass sigma [rad], kappa = 1/sigma^2 (§5.4: 0.1)");
     v("sigma_range", sigma_range, 1e-4, 1.0, "range reading sigma [m] (§3.4: 0.01)");
-    v("range_gate", range_gate, 0.0, 10.0, "a range reading further than this from the one expected at the mean pose is ignored [m] (0: none; 0.05 see docs/RESULTS.md)");
+    v("range_gate", range_gate, 0.0, 10.0, "a range reading further than this from the one expected at the mean pose is ignored [m] (0.05; 0: none, the paper's filter)");
     v("range_max", range_max, 0.05, 100.0, "range sensor maximum range [m] (§5.2: about 1)");
     v("range_correction_interval", range_correction_interval, 1, 1000,
       "range correction after every n-th prediction on the first lane (§3.4: 10)");

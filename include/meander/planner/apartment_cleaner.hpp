@@ -103,6 +103,9 @@ struct ApartmentCleanerOptions {
   // When nothing is worth a part, drive to the nearest reachable edge of the known-free floor
   // (unknown floor within exploration_reach) and decide again; at most this often per run.
   int max_explorations = 30;
+  // When nothing is left to try (candidates dropped, explorations and backups used), forget the
+  // failures and try again from where the backups left the body, at most this often per run.
+  int fresh_starts = 1;
   double exploration_reach = 0.5;  // [m]
   // When no part is worth it, sweep up what the parts left (PlanLeftoverSweep: along walls and
   // furniture, corners, narrow passages) before going home; at most max_sweeps sweeps per run.
@@ -125,11 +128,9 @@ struct ApartmentCleanerOptions {
   int hug_recoveries = 0;        // bumps against a hugged wall a sweep goes on from (further off); 0: a bump ends the sweep
   // The filter learns the wheels' differential scale error from its corrections
   // (localization::WheelCalibration): without it the paper's η = ∓0.025 turns the estimate by
-  // 0.16 rad per metre wherever corrections are sparse (transits, sweeps, retraces). Off: it
-  // learns the scale well (0.017-0.031 for the true 0.025) and gains 3-4 points on the family
-  // apartment, but on apartment_a 3 of 6 seeds then never left the first room (20 %), a cause
-  // not yet found (docs/RESULTS.md, session 4).
-  bool calibrate_wheels = false;
+  // 0.16 rad per metre wherever corrections are sparse (transits, sweeps, retraces). It learns
+  // 0.016-0.035 for the true 0.025 (docs/RESULTS.md, session 4).
+  bool calibrate_wheels = true;
 
   template <class V>
   void Visit(V& v) {
@@ -158,6 +159,7 @@ struct ApartmentCleanerOptions {
     v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
     v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (100: parts stop at floor already cleaned)");
     v("max_explorations", max_explorations, 0, 100000, "drives to the edge of the known-free floor when nothing is worth a part (30)");
+    v("fresh_starts", fresh_starts, 0, 1000, "times per run the failures are forgotten when nothing is left to try (1)");
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
     v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (8)");
     v("return_time", return_time, 0.0, 1e6, "the way home may run this long beyond max_sim_time [s] (1800)");
@@ -183,7 +185,7 @@ struct ApartmentCleanerOptions {
     v("edge_reach", edge_reach, 0.0, 0.5, "largest sideways shift off the sweep path toward a wall [m] (0.12)");
     v("sweep_bump_radius", sweep_bump_radius, 0.0, 5.0, "a sweep the bumper stopped leaves its uncleaned targets this near [m] (0.4)");
     v("sweep_lookahead", sweep_lookahead, 0.02, 2.0, "pure-pursuit look-ahead on sweep paths [m] (0.1)");
-    v("calibrate_wheels", calibrate_wheels, "the filter learns the wheels' differential scale error from its corrections (off: see docs/RESULTS.md)");
+    v("calibrate_wheels", calibrate_wheels, "the filter learns the wheels' differential scale error from its corrections (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -344,6 +346,7 @@ class ApartmentCleaner {
   std::vector<Eigen::Vector2d> abandoned_;  // sweep targets that sweeps did not get
   PathFollowerOptions close_follower_;      // sweeps and the way back (Retrace): sweep_lookahead
   int explorations_ = 0;
+  int fresh_starts_ = 0;
   Pose2 dock_;
   Pose2 last_mark_;
   int absorbed_nodes_ = 0;
