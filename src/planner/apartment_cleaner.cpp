@@ -146,6 +146,9 @@ bool ApartmentCleaner::Dropped(const PartCandidate& c) const {
     if ((d.from - here).norm() < config_.cleaner.retry_distance) return true;
     strikes += d.strikes;
   }
+  // Transits that bumped near this start count too: among a table's and chairs' legs the beams do
+  // not see, every start around the table would otherwise be tried max_drops times on its own.
+  for (const Eigen::Vector2d& b : bumped_transits_) strikes += (b - c.start.position()).norm() < config_.cleaner.bump_strike_radius;
   return strikes >= config_.cleaner.max_drops;
 }
 
@@ -544,6 +547,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       // failures are forgotten once and everything is tried again from here.
       ++fresh_starts_;
       dropped_.clear();
+      bumped_transits_.clear();
       explored_.clear();
       explorations_ = 0;
       stuck_ = 0;
@@ -567,6 +571,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     }
     if (!arrived) {
       Drop(cand.start, 1);
+      if (bumped_) bumped_transits_.push_back(filter_.Estimate().position());
       continue;
     }
     meander::PartSpec spec;

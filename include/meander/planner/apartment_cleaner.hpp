@@ -68,6 +68,9 @@ struct ApartmentCleanerOptions {
   int max_replans = 2;                // a bumped transit is re-planned this often, then dropped
   double min_part_gain = 0.05;        // [m^2] a part that cleaned less drops its start (no retry loops)
   double drop_radius = 0.15;          // [m] candidates starting this close to a dropped one are skipped
+  // [m] a transit that ended at the bumper is a strike against every start this close to where it
+  // bumped (0: only against its own start)
+  double bump_strike_radius = 0.6;
   double backoff = 0.05;              // [m] reverse this far after a bump before planning a transit
   int extra_lanes = 100;              // a planned part may run this many lanes beyond its prediction (it stops at cleaned floor)
   // When no border candidate is worth a part, look for first lanes anywhere on known-free,
@@ -156,6 +159,7 @@ struct ApartmentCleanerOptions {
     v("max_replans", max_replans, 0, 100, "re-plans of a bumped transit before the candidate is dropped (2)");
     v("min_part_gain", min_part_gain, 0.0, 100.0, "a part cleaning less than this drops its start [m^2] (0.05)");
     v("drop_radius", drop_radius, 0.0, 5.0, "candidates this close to a dropped start are skipped [m] (0.15)");
+    v("bump_strike_radius", bump_strike_radius, 0.0, 10.0, "a transit stopped by the bumper strikes every start this close to the bump [m] (0.6; 0: its own only)");
     v("backoff", backoff, 0.0, 1.0, "reverse this far after a bump before a transit [m] (0.05)");
     v("extra_lanes", extra_lanes, 0, 1000, "lanes a planned part may run beyond its prediction (100: parts stop at floor already cleaned)");
     v("max_explorations", max_explorations, 0, 100000, "drives to the edge of the known-free floor when nothing is worth a part (30)");
@@ -339,6 +343,7 @@ class ApartmentCleaner {
   };
   void Drop(const Pose2& start, int strikes);
   std::vector<DroppedStart> dropped_;
+  std::vector<Eigen::Vector2d> bumped_transits_;  // where transits ended at the bumper (estimate)
   int stuck_ = 0;  // trail backups since the last part
   std::vector<Eigen::Vector2d> contacts_;  // bumper contacts at the estimate (candidates, re-plans, sweeps)
   double time_limit_ = 0.0;  // [s] max_sim_time, and return_time more for the way home
