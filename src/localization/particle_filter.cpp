@@ -108,7 +108,7 @@ struct ParticleFilter::Impl {
                               " not in history [" + std::to_string(history.front().id) + ", " +
                               std::to_string(history.back().id) + "]");
     c.u = rng.Uniform();
-    const double heading_before = history.back().corrected.Estimate().theta;
+    const double heading_before = calibration ? history.back().corrected.Estimate().theta : 0.0;
     Apply(c, rec->corrected);
     rec->corrections.push_back(std::move(c));
     // Replay (§3.6): the later steps' predictions with their stored draws, and their own

@@ -42,7 +42,6 @@ class WheelCalibration {
   void ObserveCorrection(double dtheta);
   // The differential scale c now applied (0 until min_distance of evidence).
   double scale() const { return scale_; }
-  double evidence_distance() const { return evidence_; }
 
  private:
   WheelCalibrationOptions options_;
