@@ -40,6 +40,7 @@ struct AppConfig {
   planner::AreaVsTransitOptions objective;      // their scoring
   planner::PathFollowerOptions follower;        // transit path following
   planner::LeftoverSweepOptions sweep;          // sweeping up what the parts left
+  planner::WallFollowerOptions wall_follower;   // the edge pass along the walls
   planner::ApartmentCleanerOptions cleaner;     // the whole-apartment run
 
   // The sections in a fixed order: the order of `meander config --dump`.
@@ -62,6 +63,7 @@ struct AppConfig {
     s.push_back(MakeOptionSection("objective", objective));
     s.push_back(MakeOptionSection("follower", follower));
     s.push_back(MakeOptionSection("sweep", sweep));
+    s.push_back(MakeOptionSection("wall_follower", wall_follower));
     s.push_back(MakeOptionSection("cleaner", cleaner));
     return s;
   }

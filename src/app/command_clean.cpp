@@ -94,6 +94,7 @@ void RegisterCleanCommand(CLI::App& app) {
     c.cleaner.objective = config.objective;
     c.cleaner.follower = config.follower;
     c.cleaner.sweep = config.sweep;
+    c.cleaner.wall_follower = config.wall_follower;
     c.cleaner.wheel_calibration = config.wheel_calibration;
     c.cleaner.cleaner = config.cleaner;
     c.sim = config.sim;

@@ -82,6 +82,8 @@ io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floo
       canvas.Polyline(pts, {90, 90, 90}, 1, true);
     } else if (s.part == kSweepStretch) {
       canvas.Polyline(pts, {60, 20, 90}, 1);  // dark violet, solid: it cleans
+    } else if (s.part == kEdgeStretch) {
+      canvas.Polyline(pts, {0, 70, 110}, 1);  // dark teal, solid: it cleans
     } else {
       canvas.Polyline(pts, PartColour(s.part), 1);
     }

@@ -54,6 +54,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
     const auto& path = robot.true_path();
     const int mode_part = s.mode == planner::CleanerMode::kPart    ? s.part
                           : s.mode == planner::CleanerMode::kSweep ? kSweepStretch
+                          : s.mode == planner::CleanerMode::kEdge  ? kEdgeStretch
                                                                    : kTransitStretch;
     for (; seen < path.size(); ++seen) {
       if (mode_part != current_mode_part || r.true_path.empty()) {

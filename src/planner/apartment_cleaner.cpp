@@ -30,6 +30,7 @@ const char* ToString(CleanerMode m) {
   switch (m) {
     case CleanerMode::kPart: return "part";
     case CleanerMode::kTransit: return "transit";
+    case CleanerMode::kEdge: return "edge";
     case CleanerMode::kSweep: return "sweep";
     case CleanerMode::kReturn: return "return";
     case CleanerMode::kDone: return "done";
@@ -208,8 +209,6 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
     filter_.Predict(odo, filter_.options().k_odo);
     const double moved = 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));
     if (is_transit) transit_length_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
-    since_scan += moved;
-    since_correction += moved;
     if (robot_.Bumped()) {
       ++transit_bumps_;
       bumped_ = true;
@@ -228,29 +227,88 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
       }
       return false;
     }
-    if (since_scan >= config_.cleaner.scan_spacing) {
-      since_scan = 0.0;
-      occupancy_.InsertScan(filter_.Estimate(), robot_.ReadRanges());
-    }
-    if (config_.cleaner.corrections && since_correction >= config_.cleaner.transit_correction_distance) {
-      since_correction = 0.0;
-      const Pose2 est = filter_.Estimate();
-      const std::vector<int> ids =
-          map_.NodesAround(est.position(), config_.cleaner.transit_landmark_radius, config_.cleaner.transit_landmark_sectors);
-      if (!ids.empty()) {
-        const homing::View view = robot_.CaptureView();
-        std::vector<localization::LandmarkMeasurement> ms;
-        for (int id : ids) {
-          const topomap::MapNode& lm = map_.node(id);
-          ms.push_back({homing_.Home(lm.view, view, Predict(lm.estimate, est)), &lm.cloud,
-                        localization::HomingCue::kBoth});
-        }
-        filter_.CorrectHoming(ms, filter_.step());
-      }
-    }
+    UpdateOnTheWay(moved, &since_scan, &since_correction);
     Cycle(on_cycle);
   }
   return true;
+}
+
+void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* since_correction) {
+  *since_scan += moved;
+  *since_correction += moved;
+  if (*since_scan >= config_.cleaner.scan_spacing) {
+    *since_scan = 0.0;
+    occupancy_.InsertScan(filter_.Estimate(), robot_.ReadRanges());
+  }
+  if (config_.cleaner.corrections && *since_correction >= config_.cleaner.transit_correction_distance) {
+    *since_correction = 0.0;
+    const Pose2 est = filter_.Estimate();
+    const std::vector<int> ids =
+        map_.NodesAround(est.position(), config_.cleaner.transit_landmark_radius, config_.cleaner.transit_landmark_sectors);
+    if (!ids.empty()) {
+      const homing::View view = robot_.CaptureView();
+      std::vector<localization::LandmarkMeasurement> ms;
+      for (int id : ids) {
+        const topomap::MapNode& lm = map_.node(id);
+        ms.push_back({homing_.Home(lm.view, view, Predict(lm.estimate, est)), &lm.cloud,
+                      localization::HomingCue::kBoth});
+      }
+      filter_.CorrectHoming(ms, filter_.step());
+    }
+  }
+}
+
+void ApartmentCleaner::EdgePass(
+    const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
+    const std::function<void(const CleanerStatus&)>& on_cycle) {
+  if (OutOfTime()) return;
+  // To the dock, facing the way it faced at the start: beside the wall part 0 followed.
+  status_.mode = CleanerMode::kTransit;
+  if (bumped_) BackOff(on_cycle);
+  {
+    const occupancy::OccupancyGrid2D grid = BeliefGrid();
+    const FootprintChecker checker(grid, config_.robot.radius());
+    const TransitResult p = plan_to(checker, filter_.Estimate().position(), dock_.position());
+    if (!p.ok() || !Follow(p.path, dock_.theta, on_cycle)) return;
+  }
+  // The wall is on the side the beams see it nearer.
+  const RangeScan scan = robot_.ReadRanges();
+  double left = std::numeric_limits<double>::infinity(), right = left;
+  for (const RangeReading& r : scan.readings) {
+    if (!r.hit) continue;
+    if (std::abs(AngleDiff(r.bearing, kPi / 2)) < 0.05) left = r.range;
+    if (std::abs(AngleDiff(r.bearing, -kPi / 2)) < 0.05) right = r.range;
+  }
+  if (!std::isfinite(std::min(left, right))) return;
+  const WallSide side = left <= right ? WallSide::kLeft : WallSide::kRight;
+  WallFollower follower(config_.wall_follower, config_.robot.radius(), config_.robot.half_axle, robot_.CycleTime(), side);
+
+  status_.mode = CleanerMode::kEdge;
+  const Eigen::Vector2d start = filter_.Estimate().position();
+  double travelled = 0.0, since_scan = 0.0, since_correction = 0.0;
+  bool departed = false, bumped = false;
+  double closed_at = -1.0;  // [m] travelled when the loop closed
+  int bumps = 0;
+  while (!OutOfTime() && travelled < config_.cleaner.edge_pass_length && bumps <= config_.cleaner.edge_pass_bumps) {
+    const WheelOdometry odo = robot_.Step(follower.Step(robot_.ReadRanges(), bumped));
+    filter_.Predict(odo, filter_.options().k_odo);
+    bumped = robot_.Bumped();
+    if (bumped) {
+      ++bumps;
+      ++transit_bumps_;
+    }
+    const double moved = 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));
+    travelled += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+    UpdateOnTheWay(moved, &since_scan, &since_correction);
+    Cycle(on_cycle);
+    const double from_start = (filter_.Estimate().position() - start).norm();
+    departed = departed || from_start > config_.cleaner.edge_loop_departure;
+    // Round the loop: back near the start, then on past it by edge_loop_overlap (the stretch
+    // just before the start, a corner usually, is cleaned too).
+    if (departed && from_start < config_.cleaner.edge_loop_radius && closed_at < 0.0) closed_at = travelled;
+    if (closed_at >= 0.0 && travelled > closed_at + config_.cleaner.edge_loop_overlap) break;
+  }
+  bumped_ = bumped;
 }
 
 double ApartmentCleaner::EdgeShift(const RangeScan& scan, double shift, double offset) const {
@@ -619,6 +677,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     if (config_.cleaner.local_sweeps > 0) SweepUp(plan_to, on_cycle, true);
   }
 
+  if (config_.cleaner.edge_pass) EdgePass(plan_to, on_cycle);
   if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
 
   // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").

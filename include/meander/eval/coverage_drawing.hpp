@@ -19,6 +19,7 @@ namespace meander::eval {
 // A stretch of the path driven in one mode: part >= 0 = cleaning that part, else one of these.
 constexpr int kTransitStretch = -1;  // transit between parts, home
 constexpr int kSweepStretch = -2;    // sweeping up what the parts left
+constexpr int kEdgeStretch = -3;     // the edge pass along the walls
 struct PathStretch {
   int part = -1;
   std::vector<Pose2> poses;

@@ -36,6 +36,7 @@
 #include "meander/planner/path_follower.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/transit_planner.hpp"
+#include "meander/planner/wall_follower.hpp"
 #include "meander/topomap/landmark_selector.hpp"
 #include "meander/topomap/topo_metric_map.hpp"
 
@@ -134,6 +135,17 @@ struct ApartmentCleanerOptions {
   // 0.16 rad per metre wherever corrections are sparse (transits, sweeps, retraces). It learns
   // 0.016-0.035 for the true 0.025 (docs/RESULTS.md, session 4).
   bool calibrate_wheels = true;
+  // After the parts, an edge pass: from the dock (the one place the robot knows is beside a wall)
+  // the WallFollower drives along the walls, through the doors and round the furniture standing
+  // against them, until its estimate is back at the dock. The parts' lanes end 5 cm before walls
+  // and the suction port runs through the body's centre, so they leave a 0.2 m band before every
+  // wall they run toward; the pass cleans it in one go, a centimetre or two from the wall.
+  bool edge_pass = true;
+  double edge_pass_length = 400.0;   // [m] the pass ends after this much at the latest
+  int edge_pass_bumps = 40;          // ... or after this many bumps
+  double edge_loop_radius = 0.3;     // [m] the loop is closed when the estimate is back this near the start
+  double edge_loop_departure = 1.0;  // [m] ... after having been this far from it
+  double edge_loop_overlap = 0.6;    // [m] and goes on this far past it
 
   template <class V>
   void Visit(V& v) {
@@ -190,6 +202,12 @@ struct ApartmentCleanerOptions {
     v("sweep_bump_radius", sweep_bump_radius, 0.0, 5.0, "a sweep the bumper stopped leaves its uncleaned targets this near [m] (0.4)");
     v("sweep_lookahead", sweep_lookahead, 0.02, 2.0, "pure-pursuit look-ahead on sweep paths [m] (0.1)");
     v("calibrate_wheels", calibrate_wheels, "the filter learns the wheels' differential scale error from its corrections (on)");
+    v("edge_pass", edge_pass, "after the parts, follow the walls from the dock round the apartment and back (on)");
+    v("edge_pass_length", edge_pass_length, 0.0, 1e5, "the edge pass ends after this much at the latest [m] (400)");
+    v("edge_pass_bumps", edge_pass_bumps, 0, 100000, "the edge pass ends after this many bumps (40)");
+    v("edge_loop_radius", edge_loop_radius, 0.01, 10.0, "the edge pass ends when back this near its start [m] (0.3)");
+    v("edge_loop_departure", edge_loop_departure, 0.0, 100.0, "... after having been this far from it [m] (1)");
+    v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -205,11 +223,12 @@ struct ApartmentCleanerConfig {
   AreaVsTransitOptions objective;
   PathFollowerOptions follower;
   LeftoverSweepOptions sweep;
+  WallFollowerOptions wall_follower;
   localization::WheelCalibrationOptions wheel_calibration;
   ApartmentCleanerOptions cleaner;
 };
 
-enum class CleanerMode { kPart, kTransit, kSweep, kReturn, kDone };
+enum class CleanerMode { kPart, kTransit, kEdge, kSweep, kReturn, kDone };
 const char* ToString(CleanerMode m);
 
 struct CleanerStatus {
@@ -309,6 +328,12 @@ class ApartmentCleaner {
   void SweepUp(const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
                const std::function<void(const CleanerStatus&)>& on_cycle, bool local = false);
   bool OutOfTime() const;
+  // The edge pass (edge_pass): to the dock, then along the walls until the loop closes.
+  void EdgePass(const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
+                const std::function<void(const CleanerStatus&)>& on_cycle);
+  // After a motion of the body: occupancy scans every scan_spacing, homing corrections against
+  // the map nodes around the estimate every transit_correction_distance (transits, edge pass).
+  void UpdateOnTheWay(double moved, double* since_scan, double* since_correction);
   // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
   // The last metres home by visual homing on the view stored at the dock (map node 0).

@@ -1,0 +1,209 @@
+#include "meander/planner/wall_follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "meander/core/angles.hpp"
+
+namespace meander::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+const char* ToString(WallFollowMode m) {
+  switch (m) {
+    case WallFollowMode::kFollow: return "follow";
+    case WallFollowMode::kInnerCorner: return "inner_corner";
+    case WallFollowMode::kOuterCorner: return "outer_corner";
+    case WallFollowMode::kBackOff: return "backoff";
+    case WallFollowMode::kBumpTurn: return "bump_turn";
+  }
+  return "?";
+}
+
+WallFollower::WallFollower(const WallFollowerOptions& options, double radius, double half_axle, double dt, WallSide side)
+    : o_(options), radius_(radius), half_axle_(half_axle), dt_(dt), sign_(side == WallSide::kLeft ? 1.0 : -1.0) {}
+
+double WallFollower::Beam(const RangeScan& scan, double bearing_deg, bool* hit) const {
+  *hit = false;
+  for (const RangeReading& r : scan.readings)
+    if (std::abs(AngleDiff(sign_ * r.bearing, DegToRad(bearing_deg))) < 0.05) {
+      *hit = r.hit;
+      return r.hit ? r.range : kInf;
+    }
+  return kInf;
+}
+
+WallFollower::Line WallFollower::SideLine(const RangeScan& scan) const {
+  // The hits of the beams at 90° and 60° toward the wall, and the line through them.
+  Line line;
+  bool h1 = false, h2 = false;
+  const double r1 = Beam(scan, 90.0, &h1), r2 = Beam(scan, 60.0, &h2);
+  if (!h1 || !h2) return line;
+  const double p1x = 0.0, p1y = r1;
+  const double p2x = r2 * std::cos(kPi / 3), p2y = r2 * std::sin(kPi / 3);
+  const double ux = p2x - p1x, uy = p2y - p1y, n = std::hypot(ux, uy);
+  if (n < 1e-6 || ux <= 0.0) return line;
+  line.alpha = std::atan2(uy, ux);
+  line.d = r1 * ux / n;  // distance of the centre from the line: r1 cos(alpha)
+  line.valid = std::abs(line.alpha) < 0.8;
+  return line;
+}
+
+double WallFollower::FrontClearance(const RangeScan& scan) const {
+  // Beams within ±40° whose hit lies in the body's path: free distance ahead of the front.
+  double clearance = kInf;
+  for (const RangeReading& r : scan.readings) {
+    const double b = WrapAngle(r.bearing);
+    if (!r.hit || std::abs(b) > DegToRad(40.0)) continue;
+    if (r.range * std::abs(std::sin(b)) > radius_ + 0.01) continue;
+    clearance = std::min(clearance, r.range * std::cos(b) - radius_);
+  }
+  return clearance;
+}
+
+control::WheelCommand WallFollower::Command(double v, double omega) {
+  last_v_ = v;
+  last_omega_ = omega;
+  const double w = sign_ * omega;
+  return {v - w * half_axle_, v + w * half_axle_};
+}
+
+control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
+  if (detour_ > 0.0) {
+    detour_ -= std::abs(last_v_) * dt_;
+    if (detour_ <= 0.0) offset_ = 0.0;
+  }
+  if (bumped) {
+    offset_ = std::min(offset_ + o_.bump_offset, o_.max_offset);
+    detour_ = o_.bump_detour;
+  }
+  const double target = radius_ + o_.clearance + offset_;
+  const double turn_rate = o_.turn_speed / half_axle_;
+  // The tracked wall moves with the body's own motion (canonical frame: wall on the left).
+  if (tracking_) {
+    alpha_ -= last_omega_ * dt_;
+    d_ += last_v_ * dt_ * std::sin(alpha_);
+  }
+  if (bumped) {
+    mode_ = WallFollowMode::kBackOff;
+    left_ = o_.backoff;
+    tracking_ = false;
+  }
+  const Line line = SideLine(scan);
+  const double front = FrontClearance(scan);
+  auto start_tracking = [&](const Line& l) {
+    tracking_ = true;
+    d_ = l.d;
+    alpha_ = l.alpha;
+    lost_ = rejected_ = 0;
+    mode_ = WallFollowMode::kFollow;
+  };
+
+  switch (mode_) {
+    case WallFollowMode::kBackOff:
+      if (left_ > 0.0) {
+        left_ -= 0.5 * o_.speed * dt_;
+        return Command(-0.5 * o_.speed, 0.0);
+      }
+      mode_ = WallFollowMode::kBumpTurn;
+      left_ = o_.bump_turn;
+      [[fallthrough]];
+    case WallFollowMode::kBumpTurn:
+      if (left_ > 0.0) {
+        left_ -= turn_rate * dt_;
+        return Command(0.0, -turn_rate);
+      }
+      mode_ = WallFollowMode::kFollow;
+      tracking_ = false;
+      break;
+    case WallFollowMode::kInnerCorner:
+      // Turning away from the wall on the spot until the corner's other wall lies beside.
+      if (front > o_.front_stop + 0.03 && line.valid && std::abs(line.alpha) < 0.2) {
+        start_tracking(line);
+        break;
+      }
+      if (front > o_.front_stop + 0.03 && turned_ > kPi / 2 + 0.3) {
+        // Nothing wall-like beside after a quarter turn and more (a leg, a post): around it.
+        mode_ = WallFollowMode::kOuterCorner;
+        turned_ = 0.0;
+        tracking_ = false;
+        break;
+      }
+      turned_ += turn_rate * dt_;
+      return Command(0.0, -turn_rate);
+    case WallFollowMode::kOuterCorner:
+      break;
+    case WallFollowMode::kFollow:
+      break;
+  }
+
+  if (front < o_.front_stop) {
+    mode_ = WallFollowMode::kInnerCorner;
+    turned_ = turn_rate * dt_;
+    tracking_ = false;
+    return Command(0.0, -turn_rate);
+  }
+
+  if (mode_ == WallFollowMode::kOuterCorner) {
+    if (line.valid && line.d < target + o_.outlier && std::abs(line.alpha) < 0.5) {
+      start_tracking(line);
+    } else {
+      // Around the corner at the wall distance; after a whole turn without a wall, straight on
+      // until something ahead starts an inner corner.
+      const double v = 0.5 * o_.speed;
+      if (turned_ > 2 * kPi) return Command(o_.speed, 0.0);
+      turned_ += v / target * dt_;
+      return Command(v, v / target);
+    }
+  }
+
+  // Following.
+  bool side_hit = false;
+  const double r1 = Beam(scan, 90.0, &side_hit);
+  if (!tracking_) {
+    if (line.valid) {
+      start_tracking(line);
+    } else if (side_hit && r1 < target + o_.lost_margin) {
+      start_tracking(Line{true, r1, 0.0});
+    } else {
+      mode_ = WallFollowMode::kOuterCorner;
+      turned_ = 0.0;
+      const double v = 0.5 * o_.speed;
+      return Command(v, v / target);
+    }
+  } else if (!side_hit || r1 > d_ + o_.lost_margin) {
+    // The wall beside is gone (twice in a row: one lost reading is noise or a gap).
+    if (++lost_ >= 2) {
+      mode_ = WallFollowMode::kOuterCorner;
+      turned_ = 0.0;
+      tracking_ = false;
+      const double v = 0.5 * o_.speed;
+      return Command(v, v / target);
+    }
+  } else {
+    lost_ = 0;
+    if (line.valid && std::abs(line.d - d_) < o_.outlier) {
+      rejected_ = 0;
+      d_ += o_.filter_gain * (line.d - d_);
+      alpha_ += o_.filter_gain * (line.alpha - alpha_);
+    } else if (std::abs(r1 * std::cos(alpha_) - d_) < o_.outlier) {
+      // Only the 90° beam on the wall (the 60° one sees past its end, or a leg): distance only.
+      rejected_ = 0;
+      d_ += o_.filter_gain * (r1 * std::cos(alpha_) - d_);
+    } else if (++rejected_ > 8) {
+      // Not an outlier any more: the wall beside changed (a cupboard front, a step in the wall).
+      if (line.valid) start_tracking(line);
+      else start_tracking(Line{true, r1, 0.0});
+    }
+  }
+  const double omega =
+      std::clamp(o_.distance_gain * (d_ - target) + o_.angle_gain * alpha_, -o_.max_turn_rate, o_.max_turn_rate);
+  const double v = o_.speed * std::clamp(1.0 - std::abs(alpha_), 0.3, 1.0);
+  return Command(v, omega);
+}
+
+}  // namespace meander::planner

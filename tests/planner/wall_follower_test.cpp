@@ -1,0 +1,104 @@
+// The wall follower in the simulated world: the true body, noisy wheels (§5.2) and noisy range
+// beams (§5.3, σ_R = 1 cm). The follower itself sees only scans and the bumper.
+
+#include "meander/planner/wall_follower.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "meander/core/angles.hpp"
+#include "meander/sim/simulated_robot.hpp"
+#include "meander/world/floor_plan_builder.hpp"
+#include "meander/world/range_sensor.hpp"
+
+namespace meander::planner {
+namespace {
+
+struct Trace {
+  std::vector<Pose2> path;
+  int collisions = 0;
+};
+
+Trace FollowFor(const world::FloorPlan& plan, const Pose2& start, WallSide side, double metres, uint64_t seed) {
+  const world::RangeSensorOptions ro;
+  sim::SimulatedRobotOptions so;  // the paper's wheel noise
+  sim::SimulatedRobot robot(
+      plan, RobotGeometry{}, so, start, seed,
+      [&plan, ro](const Pose2& p, Rng& rng) { return world::SimulateRangeScan(plan, p, ro, rng); }, nullptr);
+  const RobotGeometry geo;
+  WallFollower follower(WallFollowerOptions{}, geo.radius(), geo.half_axle, robot.CycleTime(), side);
+  double travelled = 0.0;
+  bool bumped = false;
+  for (int i = 0; i < 200000 && travelled < metres; ++i) {
+    const WheelOdometry odo = robot.Step(follower.Step(robot.ReadRanges(), bumped));
+    bumped = robot.Bumped();
+    travelled += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+  }
+  return {robot.true_path(), robot.collisions()};
+}
+
+// Distance of a point to the walls of the free rectangle [0, w] x [0, h].
+double WallDistance(const Eigen::Vector2d& p, double w, double h) {
+  return std::min({p.x(), w - p.x(), p.y(), h - p.y()});
+}
+
+TEST(WallFollower, HoldsTheBodyACentimetreOrTwoFromTheWallsAllRoundARoom) {
+  const double w = 3.0, h = 2.5;
+  const world::FloorPlan plan = world::MakeRectangleRoom(w, h, 2.5, 0.01);
+  const double radius = RobotGeometry{}.radius();
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    // Beside the left wall heading south: the wall is on the right (clockwise round the room).
+    // Once round the loop of the centre (radius + clearance from every wall).
+    const double d = radius + WallFollowerOptions{}.clearance;
+    const Trace t = FollowFor(plan, {0.2, 1.5, -kPi / 2}, WallSide::kRight, 2 * (w + h - 4 * d), seed);
+    // Along the straight stretches (the middle of each wall): the rim's clearance.
+    double sum = 0.0, worst = 0.0;
+    int n = 0;
+    bool seen[4] = {false, false, false, false};
+    for (const Pose2& p : t.path) {
+      const Eigen::Vector2d q = p.position();
+      const double cx = std::min(q.x(), w - q.x()), cy = std::min(q.y(), h - q.y());
+      if (cx > 0.6 && cy > 0.6) continue;  // not beside a wall
+      if (cx < 0.6 && cy < 0.6) continue;  // a corner
+      const double gap = WallDistance(q, w, h) - radius;
+      sum += gap;
+      worst = std::max(worst, gap);
+      ++n;
+      seen[q.x() < 0.6 ? 0 : q.x() > w - 0.6 ? 1 : q.y() < 0.6 ? 2 : 3] = true;
+    }
+    ASSERT_GT(n, 100);
+    EXPECT_TRUE(seen[0] && seen[1] && seen[2] && seen[3]) << "seed " << seed << ": not all four walls followed";
+    EXPECT_GT(sum / n, 0.003) << "seed " << seed;
+    EXPECT_LT(sum / n, 0.03) << "seed " << seed;
+    EXPECT_LT(worst, 0.08) << "seed " << seed;
+    EXPECT_LE(t.collisions, 3) << "seed " << seed;
+    // Once round: back near the start (the corners' turns on the spot cut the loop a little).
+    EXPECT_LT((t.path.back().position() - Eigen::Vector2d(0.2, 1.5)).norm(), 0.4) << "seed " << seed;
+    std::printf("seed %d: mean clearance %.4f m, worst %.4f m, %d collisions, end %.3f m from the start\n", int(seed),
+                sum / n, worst, t.collisions, (t.path.back().position() - Eigen::Vector2d(0.2, 1.5)).norm());
+  }
+}
+
+TEST(WallFollower, GoesRoundTheDoorFrameIntoTheNextRoom) {
+  // Two 3 m x 2.5 m rooms, a 0.1 m wall between them with a 0.8 m door (y in [0.85, 1.65]).
+  world::FloorPlan plan = world::MakeRectangleRoom(6.1, 2.5, 2.5, 0.02);
+  world::SetCellsInRect(plan, {3.0, 0.0}, {3.1, 2.5}, world::CellClass::kOccupied);
+  world::SetCellsInRect(plan, {3.0, 0.85}, {3.1, 1.65}, world::CellClass::kFree);
+  world::RebuildSpans(plan);
+  for (uint64_t seed : {1u, 2u}) {
+    // Along the left room's bottom wall toward the dividing wall, wall on the right.
+    const Trace t = FollowFor(plan, {1.0, 0.2, 0.0}, WallSide::kRight, 8.0, seed);
+    double max_x = 0.0;
+    for (const Pose2& p : t.path) max_x = std::max(max_x, p.x);
+    // Right-hand following turns left at the dividing wall, up to the door, round its frame and
+    // on along the wall's other face in the right room.
+    EXPECT_GT(max_x, 3.4) << "seed " << seed;
+    EXPECT_LE(t.collisions, 3) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace meander::planner
