@@ -220,6 +220,9 @@ void RegisterCleanCommand(CLI::App& app) {
         {"dock_error_m", r.dock_error_m},
         {"wheel_scale", r.wheel_scale},
         {"returned_home", r.returned_home},
+        {"edge_pass_m", r.edge_pass.length_m},
+        {"edge_pass_end", r.edge_pass.end},
+        {"edge_pass_bumps", r.edge_pass.bumps},
         {"collisions", r.collisions},
         {"planner_decisions", r.decisions.size()},
         {"planner_decision_mean_s", r.decisions.empty() ? 0.0 : decision_sum / double(r.decisions.size())},
@@ -241,6 +244,8 @@ void RegisterCleanCommand(CLI::App& app) {
     sum << r.parts.size() << " parts, " << r.nodes << " map nodes, path " << Fixed(r.path_length_m, 1)
         << " m (transit " << Fixed(100 * transit_share, 1) << " %), " << r.turns << " turns, "
         << Fixed(r.sim_time_s / 60.0, 1) << " min simulated in " << Fixed(r.wall_time_s, 1) << " s\n";
+    sum << "edge pass along the walls: " << Fixed(r.edge_pass.length_m, 1) << " m, " << r.edge_pass.bumps
+        << " bumps, ended: " << r.edge_pass.end << "\n";
     sum << (r.returned_home ? "returned to the dock by its own estimate" : "did NOT manage to return to the dock")
         << "; truly " << Fixed(r.dock_error_m, 3) << " m from it; " << r.collisions << " collisions\n";
     io::WriteFileAtomic(dir + "summary.txt", sum.str());

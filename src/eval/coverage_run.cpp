@@ -122,6 +122,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.sim_time_s = robot.Now();
   r.collisions = robot.collisions();
   r.returned_home = cleaner.returned_home();
+  r.edge_pass = cleaner.edge_pass();
   r.dock_error_m = robot.true_pose().DistanceTo(config.dock);
   r.wheel_scale = filter.wheel_scale();
   r.nodes = map.size();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 #include "meander/core/angles.hpp"
@@ -250,8 +251,14 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
       std::vector<localization::LandmarkMeasurement> ms;
       for (int id : ids) {
         const topomap::MapNode& lm = map_.node(id);
-        ms.push_back({homing_.Home(lm.view, view, Predict(lm.estimate, est)), &lm.cloud,
-                      localization::HomingCue::kBoth});
+        const homing::HomingPrediction predicted = Predict(lm.estimate, est);
+        ms.push_back({homing_.Home(lm.view, view, predicted), &lm.cloud, localization::HomingCue::kBoth});
+        if (ms.back().measurement.valid) {
+          // How far the compass disagrees with the estimate: small while the estimate and the
+          // map agree (σ_C = 0.1 rad), large when the robot has lost its place in its own map.
+          const double d = std::abs(AngleDiff(ms.back().measurement.compass, predicted.compass));
+          compass_disagreement_ += 0.05 * (d - compass_disagreement_);
+        }
       }
       filter_.CorrectHoming(ms, filter_.step());
     }
@@ -259,17 +266,15 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
 }
 
 void ApartmentCleaner::EdgePass(
-    const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
+    const PlanTo& plan_to,
     const std::function<void(const CleanerStatus&)>& on_cycle) {
   if (OutOfTime()) return;
   // To the dock, facing the way it faced at the start: beside the wall part 0 followed.
   status_.mode = CleanerMode::kTransit;
   if (bumped_) BackOff(on_cycle);
-  {
-    const occupancy::OccupancyGrid2D grid = BeliefGrid();
-    const FootprintChecker checker(grid, config_.robot.radius());
-    const TransitResult p = plan_to(checker, filter_.Estimate().position(), dock_.position());
-    if (!p.ok() || !Follow(p.path, dock_.theta, on_cycle)) return;
+  if (!DriveToDock(plan_to, on_cycle)) {
+    edge_pass_.end = "no_way_to_dock";
+    return;
   }
   // The wall is on the side the beams see it nearer.
   const RangeScan scan = robot_.ReadRanges();
@@ -279,7 +284,10 @@ void ApartmentCleaner::EdgePass(
     if (std::abs(AngleDiff(r.bearing, kPi / 2)) < 0.05) left = r.range;
     if (std::abs(AngleDiff(r.bearing, -kPi / 2)) < 0.05) right = r.range;
   }
-  if (!std::isfinite(std::min(left, right))) return;
+  if (!std::isfinite(std::min(left, right))) {
+    edge_pass_.end = "no_wall";
+    return;
+  }
   const WallSide side = left <= right ? WallSide::kLeft : WallSide::kRight;
   WallFollower follower(config_.wall_follower, config_.robot.radius(), config_.robot.half_axle, robot_.CycleTime(), side);
 
@@ -289,6 +297,9 @@ void ApartmentCleaner::EdgePass(
   bool departed = false, bumped = false;
   double closed_at = -1.0;  // [m] travelled when the loop closed
   int bumps = 0;
+  bool stuck = false, lost = false;
+  compass_disagreement_ = 0.0;
+  std::deque<double> recent_bumps;  // travelled [m] at each bump
   while (!OutOfTime() && travelled < config_.cleaner.edge_pass_length && bumps <= config_.cleaner.edge_pass_bumps) {
     const WheelOdometry odo = robot_.Step(follower.Step(robot_.ReadRanges(), bumped));
     filter_.Predict(odo, filter_.options().k_odo);
@@ -296,6 +307,15 @@ void ApartmentCleaner::EdgePass(
     if (bumped) {
       ++bumps;
       ++transit_bumps_;
+      recent_bumps.push_back(travelled);
+      // Wedged (between a wall and a chair leg, say: bump after bump within a few centimetres):
+      // the pass ends here and the body backs out the way it came.
+      while (!recent_bumps.empty() && recent_bumps.front() < travelled - config_.cleaner.edge_stuck_distance)
+        recent_bumps.pop_front();
+      if (int(recent_bumps.size()) >= config_.cleaner.edge_stuck_bumps) {
+        stuck = true;
+        break;
+      }
     }
     const double moved = 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));
     travelled += std::abs(0.5 * (odo.ds_left + odo.ds_right));
@@ -307,8 +327,26 @@ void ApartmentCleaner::EdgePass(
     // just before the start, a corner usually, is cleaned too).
     if (departed && from_start < config_.cleaner.edge_loop_radius && closed_at < 0.0) closed_at = travelled;
     if (closed_at >= 0.0 && travelled > closed_at + config_.cleaner.edge_loop_overlap) break;
+    if (travelled > 2.0 && compass_disagreement_ > config_.cleaner.edge_lost_disagreement) {
+      lost = true;  // a pass with a lost estimate would never see its start again
+      break;
+    }
   }
   bumped_ = bumped;
+  edge_pass_.ran = true;
+  edge_pass_.length_m = travelled;
+  edge_pass_.bumps = bumps;
+  edge_pass_.end = closed_at >= 0.0                                    ? "loop_closed"
+                   : lost                                              ? "lost"
+                   : stuck                                             ? "wedged"
+                   : bumps > config_.cleaner.edge_pass_bumps           ? "bumps"
+                   : travelled >= config_.cleaner.edge_pass_length     ? "length"
+                                                                       : "time";
+  if (stuck || bumps > config_.cleaner.edge_pass_bumps) {
+    const std::vector<Eigen::Vector2d> back = Retrace(1.0);
+    status_.mode = CleanerMode::kTransit;
+    if (back.size() >= 2) Follow(back, std::nullopt, on_cycle, &close_follower_);
+  }
 }
 
 double ApartmentCleaner::EdgeShift(const RangeScan& scan, double shift, double offset) const {
@@ -439,6 +477,37 @@ std::vector<Eigen::Vector2d> ApartmentCleaner::TrailHome() const {
   }
   out.push_back(dock_.position());
   return out;
+}
+
+bool ApartmentCleaner::Escape(const std::function<void(const CleanerStatus&)>& on_cycle) {
+  // Wedged (every way out so far bumped at once: among chair legs the beams miss, say): try the
+  // eight headings in turn, each with a short drive forward, until one drive does not bump.
+  const double v = config_.follower.speed, dt = robot_.CycleTime();
+  const double start_heading = filter_.Estimate().theta;
+  for (int k = 1; k <= 8 && !OutOfTime(); ++k) {
+    const double heading = WrapAngle(start_heading + k * kPi / 4);
+    for (int i = 0; i < 200 && std::abs(AngleDiff(heading, filter_.Estimate().theta)) > 0.05; ++i) {
+      const WheelOdometry odo = robot_.Step(control::TurnOnSpot(heading, filter_.Estimate(), config_.follower.turn_speed,
+                                                                config_.robot.half_axle, dt));
+      filter_.Predict(odo, filter_.options().k_odo);
+      Cycle(on_cycle);
+    }
+    bool bumped = false;
+    const int n = int(std::ceil(config_.cleaner.escape_distance / (v * dt)));
+    for (int i = 0; i < n && !bumped; ++i) {
+      const WheelOdometry odo = robot_.Step({v, v});
+      filter_.Predict(odo, filter_.options().k_odo);
+      transit_length_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+      bumped = robot_.Bumped();
+      Cycle(on_cycle);
+    }
+    if (!bumped) {
+      bumped_ = false;
+      return true;
+    }
+  }
+  bumped_ = true;
+  return false;
 }
 
 void ApartmentCleaner::BackOff(const std::function<void(const CleanerStatus&)>& on_cycle) {
@@ -684,16 +753,27 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   status_.mode = CleanerMode::kReturn;
   // The way home may take longer than what is left of max_sim_time.
   time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
+  returned_home_ = DriveToDock(plan_to, on_cycle);
+  if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
+  status_.mode = CleanerMode::kDone;
+  Cycle(on_cycle);
+}
+
+bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {
+  bool there = false;
   const size_t contacts_before = contacts_.size();
   int retraced = 0;
-  for (int attempt = 0; attempt < config_.cleaner.return_attempts && !returned_home_ && !OutOfTime(); ++attempt) {
+  for (int attempt = 0; attempt < config_.cleaner.return_attempts && !there && !OutOfTime(); ++attempt) {
     if (bumped_) BackOff(on_cycle);
     // A planned path on the belief, around what the way home has bumped into so far ...
     const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), contacts_before);
     const FootprintChecker checker(grid, config_.robot.radius());
     const TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
     if (plan.ok()) {
-      returned_home_ = Follow(plan.path, dock_.theta, on_cycle);
+      const double before = transit_length_;
+      there = Follow(plan.path, dock_.theta, on_cycle);
+      // Bumped before it got anywhere: wedged; find a way out before the next attempt.
+      if (!there && bumped_ && transit_length_ - before < config_.cleaner.escape_distance) Escape(on_cycle);
       continue;
     }
     // ... or, when the belief walls the robot in (scans at drifted estimates), its own trail,
@@ -711,15 +791,13 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     }
     const std::vector<Eigen::Vector2d> trail = TrailHome();
     if (trail.size() < 2) break;
-    returned_home_ = Follow(trail, dock_.theta, on_cycle);
+    there = Follow(trail, dock_.theta, on_cycle);
   }
-  if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
-  status_.mode = CleanerMode::kDone;
-  Cycle(on_cycle);
+  return there;
 }
 
 void ApartmentCleaner::SweepUp(
-    const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
+    const PlanTo& plan_to,
     const std::function<void(const CleanerStatus&)>& on_cycle, bool local) {
   // No part fits any more: what is left lies along walls and furniture, in corners and passages
   // narrower than a lane. Sweep paths over it (PlanLeftoverSweep on the robot's own maps, bumper

@@ -81,7 +81,8 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
     offset_ = std::min(offset_ + o_.bump_offset, o_.max_offset);
     detour_ = o_.bump_detour;
   }
-  const double target = radius_ + o_.clearance + offset_;
+  const double front = FrontClearance(scan);
+  const double target = radius_ + o_.clearance + offset_ + (front < o_.corner_zone ? o_.corner_margin : 0.0);
   const double turn_rate = o_.turn_speed / half_axle_;
   // The tracked wall moves with the body's own motion (canonical frame: wall on the left).
   if (tracking_) {
@@ -89,12 +90,13 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
     d_ += last_v_ * dt_ * std::sin(alpha_);
   }
   if (bumped) {
-    mode_ = WallFollowMode::kBackOff;
-    left_ = o_.backoff;
+    // Reversing into something (the bump came from behind): turn away on the spot instead.
+    const bool reversing = mode_ == WallFollowMode::kBackOff;
+    mode_ = reversing ? WallFollowMode::kBumpTurn : WallFollowMode::kBackOff;
+    left_ = reversing ? o_.bump_turn : o_.backoff;
     tracking_ = false;
   }
   const Line line = SideLine(scan);
-  const double front = FrontClearance(scan);
   auto start_tracking = [&](const Line& l) {
     tracking_ = true;
     d_ = l.d;

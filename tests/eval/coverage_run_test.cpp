@@ -50,6 +50,20 @@ TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
   EXPECT_GE(r.parts.size(), 2u);
   EXPECT_TRUE(r.returned_home);
   EXPECT_LT(r.dock_error_m, 0.3);
+
+  // The edge pass went round both rooms (through the door and back to the dock) and cleaned the
+  // band along the walls that the lanes' ends leave: the cleanable floor within 0.1 m of a wall
+  // (measured: 84 % of it; 37 % without the edge pass).
+  EXPECT_EQ(r.edge_pass.end, "loop_closed") << r.edge_pass.length_m << " m";
+  EXPECT_GT(r.edge_pass.length_m, 16.0);  // both rooms: the centre's loop is 9.6 m in each
+  size_t band = 0, band_cleaned = 0;
+  for (size_t i = 0; i < g.size(); ++i) {
+    if (!r.floor.cleanable[i] || r.floor.obstacle_distance[i] >= kEdgeBand) continue;
+    ++band;
+    band_cleaned += r.true_cleaned->passes()[i] > 0;
+  }
+  ASSERT_GT(band, 0u);
+  EXPECT_GT(double(band_cleaned) / double(band), 0.75) << band_cleaned << " of " << band;
 }
 
 }  // namespace

@@ -52,6 +52,7 @@ struct CleaningRunResult {
   double dock_error_m = 0.0;                // true final position vs the dock
   double wheel_scale = 0.0;                 // the differential wheel scale the filter learned (robot side)
   bool returned_home = false;
+  planner::EdgePassRecord edge_pass;        // robot side: how the edge pass went
   int collisions = 0;
   int turns = 0;                            // turns on the spot (true path, heading change > 45° without moving)
   double turn_angle_rad = 0.0;              // total |heading change| of the true path

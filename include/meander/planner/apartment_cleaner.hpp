@@ -98,7 +98,10 @@ struct ApartmentCleanerOptions {
   // Back at the dock by its estimate, the robot homes on the view it stored there (map node 0):
   // steps of dock_homing_step along the home vector, at most dock_homing_steps, when the
   // estimate is within dock_homing_radius of the dock.
-  int return_attempts = 8;            // planned paths or trails home, each after a bump
+  // Planned paths or trails home, each after a bump (8 left 3 of 15 noisy runs short of the dock
+  // after the edge pass had brought them among table legs: measured, docs/RESULTS.md session 5).
+  int return_attempts = 20;
+  double escape_distance = 0.05;      // [m] a way home that bumps before this is wedged: Escape()
   double return_time = 1800.0;        // [s] the way home may run this long beyond max_sim_time
   bool dock_homing = true;
   double dock_homing_step = 0.1;    // [m]
@@ -142,10 +145,16 @@ struct ApartmentCleanerOptions {
   // wall they run toward; the pass cleans it in one go, a centimetre or two from the wall.
   bool edge_pass = true;
   double edge_pass_length = 400.0;   // [m] the pass ends after this much at the latest
-  int edge_pass_bumps = 40;          // ... or after this many bumps
+  int edge_pass_bumps = 80;          // ... or after this many bumps (light touches at 5 mm: 40 ended 2 of 15 noisy passes early)
   double edge_loop_radius = 0.3;     // [m] the loop is closed when the estimate is back this near the start
   double edge_loop_departure = 1.0;  // [m] ... after having been this far from it
   double edge_loop_overlap = 0.6;    // [m] and goes on this far past it
+  int edge_stuck_bumps = 6;          // this many bumps within edge_stuck_distance of travel: wedged, the pass ends
+  double edge_stuck_distance = 0.3;  // [m]
+  // [rad] the pass ends when the homing compass against the map nodes disagrees with the
+  // estimate by this much on average (running mean over about 20 corrections): the estimate is
+  // lost in the robot's own map, and a pass that cannot see its start again only drives it further.
+  double edge_lost_disagreement = 0.4;
 
   template <class V>
   void Visit(V& v) {
@@ -177,7 +186,8 @@ struct ApartmentCleanerOptions {
     v("max_explorations", max_explorations, 0, 100000, "drives to the edge of the known-free floor when nothing is worth a part (30)");
     v("fresh_starts", fresh_starts, 0, 1000, "times per run the failures are forgotten when nothing is left to try (1)");
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
-    v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (8)");
+    v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (20)");
+    v("escape_distance", escape_distance, 0.0, 1.0, "a way home bumping before this is wedged: try 8 headings [m] (0.05)");
     v("return_time", return_time, 0.0, 1e6, "the way home may run this long beyond max_sim_time [s] (1800)");
     v("dock_homing", dock_homing, "the last metres home by visual homing on the view stored at the dock (on)");
     v("dock_homing_step", dock_homing_step, 0.01, 1.0, "step along the home vector when homing on the dock view [m] (0.1)");
@@ -204,10 +214,13 @@ struct ApartmentCleanerOptions {
     v("calibrate_wheels", calibrate_wheels, "the filter learns the wheels' differential scale error from its corrections (on)");
     v("edge_pass", edge_pass, "after the parts, follow the walls from the dock round the apartment and back (on)");
     v("edge_pass_length", edge_pass_length, 0.0, 1e5, "the edge pass ends after this much at the latest [m] (400)");
-    v("edge_pass_bumps", edge_pass_bumps, 0, 100000, "the edge pass ends after this many bumps (40)");
+    v("edge_pass_bumps", edge_pass_bumps, 0, 100000, "the edge pass ends after this many bumps (80)");
     v("edge_loop_radius", edge_loop_radius, 0.01, 10.0, "the edge pass ends when back this near its start [m] (0.3)");
     v("edge_loop_departure", edge_loop_departure, 0.0, 100.0, "... after having been this far from it [m] (1)");
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
+    v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that end the edge pass as wedged (6)");
+    v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement that ends the edge pass as lost [rad] (0.4)");
+    v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps end the pass [m] (0.3)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -263,6 +276,14 @@ struct DecisionSnapshot {
   const std::vector<Eigen::Vector2d>* path = nullptr;  // the transit planned to it, or nullptr
 };
 
+// How the edge pass went (by the robot's own account).
+struct EdgePassRecord {
+  bool ran = false;
+  double length_m = 0.0;  // [m] driven along walls (odometry)
+  int bumps = 0;
+  std::string end = "not run";  // loop_closed, lost, wedged, bumps, length, time, no_way_to_dock, no_wall
+};
+
 struct DecisionRecord {
   double wall_seconds = 0.0;        // generation + ranking + OMPL for this decision
   double ompl_seconds = 0.0;
@@ -274,6 +295,9 @@ struct DecisionRecord {
 
 class ApartmentCleaner {
  public:
+  // A transit path on a footprint checker from one point to another (full margin, else tight).
+  using PlanTo = std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>;
+
   // All references must outlive the cleaner. The filter starts at the dock (§3.1); seed drives the
   // planner's own random stream (transit queries).
   ApartmentCleaner(const ApartmentCleanerConfig& config, control::RobotInterface& robot,
@@ -299,6 +323,7 @@ class ApartmentCleaner {
   double transit_length() const { return transit_length_; }  // [m] estimated, transit and return
   bool returned_home() const { return returned_home_; }
   int transit_bumps() const { return transit_bumps_; }
+  const EdgePassRecord& edge_pass() const { return edge_pass_; }
   const CleanerStatus& status() const { return status_; }
 
  private:
@@ -325,15 +350,21 @@ class ApartmentCleaner {
   std::vector<Eigen::Vector2d> TrailBack(double length) const;
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
-  void SweepUp(const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
+  void SweepUp(const PlanTo& plan_to,
                const std::function<void(const CleanerStatus&)>& on_cycle, bool local = false);
   bool OutOfTime() const;
+  // To the dock: planned paths around what the way bumped into, retraces out of tight corners,
+  // the trail home (return_attempts). True when it got there by its own estimate.
+  bool DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
   // The edge pass (edge_pass): to the dock, then along the walls until the loop closes.
-  void EdgePass(const std::function<TransitResult(const FootprintChecker&, const Eigen::Vector2d&, const Eigen::Vector2d&)>& plan_to,
+  void EdgePass(const PlanTo& plan_to,
                 const std::function<void(const CleanerStatus&)>& on_cycle);
   // After a motion of the body: occupancy scans every scan_spacing, homing corrections against
   // the map nodes around the estimate every transit_correction_distance (transits, edge pass).
   void UpdateOnTheWay(double moved, double* since_scan, double* since_correction);
+  // Wedged: turns to each of eight headings and drives escape_distance until a drive does not
+  // bump. True when one did.
+  bool Escape(const std::function<void(const CleanerStatus&)>& on_cycle);
   // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
   // The last metres home by visual homing on the view stored at the dock (map node 0).
@@ -383,6 +414,8 @@ class ApartmentCleaner {
   double transit_length_ = 0.0;
   bool returned_home_ = false;
   int transit_bumps_ = 0;
+  double compass_disagreement_ = 0.0;  // [rad] running mean |measured - predicted compass| on the way
+  EdgePassRecord edge_pass_;
   bool bumped_ = false;  // the last motion ended at the bumper
   CleanerStatus status_;
   std::function<void(const DecisionSnapshot&)> observer_;

@@ -48,6 +48,11 @@ struct WallFollowerOptions {
   double bump_offset = 0.05;     // [m] (0.1 went round more than it had to: studio 94.5 -> 91.7 %)
   double bump_detour = 0.5;      // [m]
   double max_offset = 0.2;       // [m]
+  // Within corner_zone of an obstacle ahead the wall is followed corner_margin further off: the
+  // turn on the spot in the corner drifts by the wheel noise (ε = 0.2: about 7 mm over a quarter
+  // turn), more than `clearance` (measured: wedged in corners on most noisy runs without it).
+  double corner_zone = 0.3;      // [m]
+  double corner_margin = 0.02;   // [m]
 
   template <class V>
   void Visit(V& v) {
@@ -66,6 +71,8 @@ struct WallFollowerOptions {
     v("bump_offset", bump_offset, 0.0, 1.0, "after a bump the wall is followed this much further off [m] (0.05)");
     v("bump_detour", bump_detour, 0.0, 10.0, "... for this far [m] (0.5)");
     v("max_offset", max_offset, 0.0, 2.0, "largest offset after bumps in a row [m] (0.2)");
+    v("corner_zone", corner_zone, 0.0, 2.0, "an obstacle this near ahead: the wall is followed corner_margin further off [m] (0.3)");
+    v("corner_margin", corner_margin, 0.0, 0.5, "extra clearance approaching a corner [m] (0.02)");
   }
 };
 
