@@ -257,7 +257,9 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
           // How far the compass disagrees with the estimate: small while the estimate and the
           // map agree (σ_C = 0.1 rad), large when the robot has lost its place in its own map.
           const double d = std::abs(AngleDiff(ms.back().measurement.compass, predicted.compass));
-          compass_disagreement_ += 0.05 * (d - compass_disagreement_);
+          // Clipped at 0.5 rad: min-warping's outliers (16 % beyond 0.3 rad along walls, median
+          // 0.095 rad like the noise model's 0.089) must not look like a lost estimate.
+          compass_disagreement_ += 0.05 * (std::min(d, 0.5) - compass_disagreement_);
         }
       }
       filter_.CorrectHoming(ms, filter_.step());

@@ -100,5 +100,53 @@ TEST(WallFollower, GoesRoundTheDoorFrameIntoTheNextRoom) {
   }
 }
 
+// A scan of a straight wall on the left at distance d, parallel to the heading, nothing else.
+RangeScan WallOnTheLeft(double d) {
+  RangeScan s;
+  for (double deg : {0.0, 30.0, 60.0, 90.0, 180.0, -90.0, -60.0, -30.0}) {
+    const double b = DegToRad(deg);
+    const bool hit = std::sin(b) > 0.1 && d / std::sin(b) <= 1.0;
+    s.readings.push_back({b, hit ? d / std::sin(b) : 0.0, hit});
+  }
+  return s;
+}
+
+TEST(WallFollower, ABumpReversesAndABumpWhileReversingTurnsAwayInstead) {
+  const RobotGeometry geo;
+  WallFollower f(WallFollowerOptions{}, geo.radius(), geo.half_axle, 0.1, WallSide::kLeft);
+  const RangeScan scan = WallOnTheLeft(geo.radius() + 0.005);
+  const control::WheelCommand on = f.Step(scan, false);
+  EXPECT_GT(on.v_left + on.v_right, 0.0);  // following: forward
+  const control::WheelCommand back = f.Step(scan, true);
+  EXPECT_EQ(f.mode(), WallFollowMode::kBackOff);
+  EXPECT_LT(back.v_left, 0.0);
+  EXPECT_LT(back.v_right, 0.0);
+  // Something behind too (wedged between a wall and a chair leg): reversing again would bump
+  // again and again; it turns on the spot, away from the wall (right), instead.
+  const control::WheelCommand turn = f.Step(scan, true);
+  EXPECT_EQ(f.mode(), WallFollowMode::kBumpTurn);
+  EXPECT_NEAR(turn.v_left + turn.v_right, 0.0, 1e-12);
+  EXPECT_GT(turn.v_left, 0.0);
+}
+
+TEST(WallFollower, AnObstacleAheadTurnsAwayFromTheWallOnTheSpot) {
+  const RobotGeometry geo;
+  WallFollower f(WallFollowerOptions{}, geo.radius(), geo.half_axle, 0.1, WallSide::kRight);
+  RangeScan s;
+  // A wall ahead 2 cm from the front, the followed wall on the right.
+  const double d = geo.radius() + 0.005;
+  for (double deg : {0.0, 30.0, 60.0, 90.0, 180.0, -90.0, -60.0, -30.0}) {
+    const double b = DegToRad(deg);
+    double r = 2.0;
+    if (std::cos(b) > 0.1) r = std::min(r, (geo.radius() + 0.02) / std::cos(b));
+    if (std::sin(b) < -0.1) r = std::min(r, d / -std::sin(b));
+    s.readings.push_back({b, r, r <= 1.0});
+  }
+  const control::WheelCommand c = f.Step(s, false);
+  EXPECT_EQ(f.mode(), WallFollowMode::kInnerCorner);
+  EXPECT_NEAR(c.v_left + c.v_right, 0.0, 1e-12);
+  EXPECT_LT(c.v_left, 0.0);  // wall on the right: turn left
+}
+
 }  // namespace
 }  // namespace meander::planner

@@ -152,9 +152,11 @@ struct ApartmentCleanerOptions {
   int edge_stuck_bumps = 6;          // this many bumps within edge_stuck_distance of travel: wedged, the pass ends
   double edge_stuck_distance = 0.3;  // [m]
   // [rad] the pass ends when the homing compass against the map nodes disagrees with the
-  // estimate by this much on average (running mean over about 20 corrections): the estimate is
-  // lost in the robot's own map, and a pass that cannot see its start again only drives it further.
-  double edge_lost_disagreement = 0.4;
+  // estimate by this much on average (running mean over about 20 corrections, each clipped at
+  // 0.5 rad): the estimate is lost in the robot's own map, and a pass that cannot see its start
+  // again only drives it further. Measured along walls, studio: a mean of about 0.1 (noise model)
+  // and 0.15 (min-warping) while the estimate holds.
+  double edge_lost_disagreement = 0.3;
 
   template <class V>
   void Visit(V& v) {
@@ -219,7 +221,7 @@ struct ApartmentCleanerOptions {
     v("edge_loop_departure", edge_loop_departure, 0.0, 100.0, "... after having been this far from it [m] (1)");
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
     v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that end the edge pass as wedged (6)");
-    v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement that ends the edge pass as lost [rad] (0.4)");
+    v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.3)");
     v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps end the pass [m] (0.3)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
