@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "meander/control/front_clearance.hpp"
+
 namespace meander::meander {
 namespace {
 
@@ -164,16 +166,7 @@ WheelOdometry MeanderPart::Move(const control::WheelCommand& command, double k_o
 }
 
 double MeanderPart::FrontClearance(const RangeScan& scan) const {
-  // Beams within ±40° of the heading whose hit lies in the body's path: free distance ahead of
-  // the front of the body.
-  double clearance = kInf;
-  for (const RangeReading& r : scan.readings) {
-    const double b = WrapAngle(r.bearing);
-    if (!r.hit || std::abs(b) > DegToRad(40.0)) continue;
-    if (r.range * std::abs(std::sin(b)) > geometry_.radius() + 0.02) continue;
-    clearance = std::min(clearance, r.range * std::cos(b) - geometry_.radius());
-  }
-  return clearance;
+  return control::FrontClearance(scan, geometry_.radius(), 0.02);
 }
 
 RangeScan MeanderPart::WallSideBeams(const RangeScan& scan) const {

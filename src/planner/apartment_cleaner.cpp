@@ -259,7 +259,9 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
           const double d = std::abs(AngleDiff(ms.back().measurement.compass, predicted.compass));
           // Clipped at 0.5 rad: min-warping's outliers (16 % beyond 0.3 rad along walls, median
           // 0.095 rad like the noise model's 0.089) must not look like a lost estimate.
-          compass_disagreement_ += 0.05 * (std::min(d, 0.5) - compass_disagreement_);
+          // A long memory (about 100 landmarks, 2.5 m of travel): a stretch of poor views along
+          // one wall is not a lost estimate.
+          compass_disagreement_ += 0.01 * (std::min(d, 0.5) - compass_disagreement_);
         }
       }
       filter_.CorrectHoming(ms, filter_.step());

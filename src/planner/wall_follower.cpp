@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "meander/control/front_clearance.hpp"
 #include "meander/core/angles.hpp"
 
 namespace meander::planner {
@@ -54,15 +55,7 @@ WallFollower::Line WallFollower::SideLine(const RangeScan& scan) const {
 }
 
 double WallFollower::FrontClearance(const RangeScan& scan) const {
-  // Beams within ±40° whose hit lies in the body's path: free distance ahead of the front.
-  double clearance = kInf;
-  for (const RangeReading& r : scan.readings) {
-    const double b = WrapAngle(r.bearing);
-    if (!r.hit || std::abs(b) > DegToRad(40.0)) continue;
-    if (r.range * std::abs(std::sin(b)) > radius_ + 0.01) continue;
-    clearance = std::min(clearance, r.range * std::cos(b) - radius_);
-  }
-  return clearance;
+  return control::FrontClearance(scan, radius_, 0.01);
 }
 
 control::WheelCommand WallFollower::Command(double v, double omega) {

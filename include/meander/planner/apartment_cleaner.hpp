@@ -152,7 +152,7 @@ struct ApartmentCleanerOptions {
   int edge_stuck_bumps = 6;          // this many bumps within edge_stuck_distance of travel: wedged, the pass ends
   double edge_stuck_distance = 0.3;  // [m]
   // [rad] the pass ends when the homing compass against the map nodes disagrees with the
-  // estimate by this much on average (running mean over about 20 corrections, each clipped at
+  // estimate by this much on average (running mean over about 100 landmarks, each clipped at
   // 0.5 rad): the estimate is lost in the robot's own map, and a pass that cannot see its start
   // again only drives it further. Measured along walls, studio: a mean of about 0.1 (noise model)
   // and 0.15 (min-warping) while the estimate holds.
