@@ -11,6 +11,8 @@ plan=${1:-floorplans/family_apartment.yaml}
 out=${2:-runs/$(basename "${plan%.*}")}
 shift $(( $# > 2 ? 2 : $# ))
 ./build/meander show "$plan" --out "$out/plan.png"
+# Frames of an earlier run would mix with this one's.
+rm -rf "$out/frames"
 ./build/meander clean "$plan" --out "$out" --homing minwarp --frames "$out/frames" --frame-interval 120 "$@"
 echo "main job: coverage map $out/coverage.png, metrics $out/metrics.json, frames $out/frames/, summary:"
 cat "$out/summary.txt"
