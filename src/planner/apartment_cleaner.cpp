@@ -255,12 +255,10 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
         ms.push_back({homing_.Home(lm.view, view, predicted), &lm.cloud, localization::HomingCue::kBoth});
         if (ms.back().measurement.valid) {
           // How far the compass disagrees with the estimate: small while the estimate and the
-          // map agree (σ_C = 0.1 rad), large when the robot has lost its place in its own map.
+          // map agree, large when the robot has lost its place in its own map. Clipped at 0.5 rad
+          // and with a long memory (about 100 landmarks, 2.5 m): min-warping's outliers (16 %
+          // beyond 0.3 rad along walls) and a stretch of poor views are not a lost estimate.
           const double d = std::abs(AngleDiff(ms.back().measurement.compass, predicted.compass));
-          // Clipped at 0.5 rad: min-warping's outliers (16 % beyond 0.3 rad along walls, median
-          // 0.095 rad like the noise model's 0.089) must not look like a lost estimate.
-          // A long memory (about 100 landmarks, 2.5 m of travel): a stretch of poor views along
-          // one wall is not a lost estimate.
           compass_disagreement_ += 0.01 * (std::min(d, 0.5) - compass_disagreement_);
         }
       }
@@ -337,7 +335,6 @@ void ApartmentCleaner::EdgePass(
     }
   }
   bumped_ = bumped;
-  edge_pass_.ran = true;
   edge_pass_.length_m = travelled;
   edge_pass_.bumps = bumps;
   edge_pass_.end = closed_at >= 0.0                                    ? "loop_closed"
@@ -483,7 +480,7 @@ std::vector<Eigen::Vector2d> ApartmentCleaner::TrailHome() const {
   return out;
 }
 
-bool ApartmentCleaner::Escape(const std::function<void(const CleanerStatus&)>& on_cycle) {
+void ApartmentCleaner::Escape(const std::function<void(const CleanerStatus&)>& on_cycle) {
   // Wedged (every way out so far bumped at once: among chair legs the beams miss, say): try the
   // eight headings in turn, each with a short drive forward, until one drive does not bump.
   const double v = config_.follower.speed, dt = robot_.CycleTime();
@@ -507,11 +504,10 @@ bool ApartmentCleaner::Escape(const std::function<void(const CleanerStatus&)>& o
     }
     if (!bumped) {
       bumped_ = false;
-      return true;
+      return;
     }
   }
   bumped_ = true;
-  return false;
 }
 
 void ApartmentCleaner::BackOff(const std::function<void(const CleanerStatus&)>& on_cycle) {

@@ -14,17 +14,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-const char* ToString(WallFollowMode m) {
-  switch (m) {
-    case WallFollowMode::kFollow: return "follow";
-    case WallFollowMode::kInnerCorner: return "inner_corner";
-    case WallFollowMode::kOuterCorner: return "outer_corner";
-    case WallFollowMode::kBackOff: return "backoff";
-    case WallFollowMode::kBumpTurn: return "bump_turn";
-  }
-  return "?";
-}
-
 WallFollower::WallFollower(const WallFollowerOptions& options, double radius, double half_axle, double dt, WallSide side)
     : o_(options), radius_(radius), half_axle_(half_axle), dt_(dt), sign_(side == WallSide::kLeft ? 1.0 : -1.0) {}
 

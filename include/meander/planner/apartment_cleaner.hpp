@@ -280,7 +280,6 @@ struct DecisionSnapshot {
 
 // How the edge pass went (by the robot's own account).
 struct EdgePassRecord {
-  bool ran = false;
   double length_m = 0.0;  // [m] driven along walls (odometry)
   int bumps = 0;
   std::string end = "not run";  // loop_closed, lost, wedged, bumps, length, time, no_way_to_dock, no_wall
@@ -365,8 +364,8 @@ class ApartmentCleaner {
   // the map nodes around the estimate every transit_correction_distance (transits, edge pass).
   void UpdateOnTheWay(double moved, double* since_scan, double* since_correction);
   // Wedged: turns to each of eight headings and drives escape_distance until a drive does not
-  // bump. True when one did.
-  bool Escape(const std::function<void(const CleanerStatus&)>& on_cycle);
+  // bump (bumped_ says whether one did).
+  void Escape(const std::function<void(const CleanerStatus&)>& on_cycle);
   // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
   // The last metres home by visual homing on the view stored at the dock (map node 0).

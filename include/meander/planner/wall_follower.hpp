@@ -78,7 +78,6 @@ struct WallFollowerOptions {
 
 enum class WallSide { kLeft, kRight };
 enum class WallFollowMode { kFollow, kInnerCorner, kOuterCorner, kBackOff, kBumpTurn };
-const char* ToString(WallFollowMode m);
 
 class WallFollower {
  public:
@@ -89,12 +88,6 @@ class WallFollower {
   control::WheelCommand Step(const RangeScan& scan, bool bumped);
 
   WallFollowMode mode() const { return mode_; }
-  // The tracked wall: distance of the centre [m] and its angle to the heading [rad] (toward the
-  // wall negative); valid only while a wall is tracked.
-  double wall_distance() const { return d_; }
-  double wall_angle() const { return alpha_; }
-  bool tracking() const { return tracking_; }
-  double offset() const { return offset_; }
 
  private:
   struct Line {
@@ -112,6 +105,7 @@ class WallFollower {
   double sign_;  // +1 wall on the left, -1 on the right
   WallFollowMode mode_ = WallFollowMode::kFollow;
   bool tracking_ = false;
+  // The tracked wall: distance of the centre [m], angle to the heading [rad] (toward the wall negative).
   double d_ = 0.0, alpha_ = 0.0;
   double last_omega_ = 0.0, last_v_ = 0.0;  // canonical, for the filter's prediction
   double left_ = 0.0;    // backoff distance or bump turn still to go
