@@ -1,5 +1,6 @@
 #include "meander/localization/homing_correction.hpp"
 
+#include "meander/core/angles.hpp"
 #include "meander/localization/internal/fast_exp.hpp"
 
 #include <algorithm>
@@ -84,9 +85,16 @@ void RunKernel(const KernelArgs& a, HomingCue cue) {
   }
 }
 
+// log(2π I0(κ)): the von Mises normaliser; I0 asymptotically beyond where it overflows.
+double LogVonMisesNormaliser(double kappa) {
+  const double log_i0 = kappa < 500.0 ? std::log(std::cyl_bessel_i(0.0, kappa))
+                                      : kappa - 0.5 * std::log(2.0 * kPi * kappa) + std::log1p(1.0 / (8.0 * kappa));
+  return std::log(2.0 * kPi) + log_i0;
+}
+
 void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landmark,
                        const homing::HomingMeasurement& meas, HomingCue cue, double kappa_home,
-                       double kappa_compass, std::span<double> log_weights) {
+                       double kappa_compass, std::span<double> log_weights, double outlier) {
   const size_t m = static_cast<size_t>(current.size());
   // Landmark clouds are stored right after a correction, i.e. resampled: low-variance
   // resampling writes the copies of a particle next to each other, often only a few dozen
@@ -134,27 +142,42 @@ void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landma
             (cue != HomingCue::kHomeVector ? kappa_compass : 0.0);
   a.use_bound = 2.0 * a.bound <= 700.0;
   RunKernel(a, cue);
-  for (size_t i = 0; i < m; ++i) log_weights[i] += out[i];
+  if (outlier <= 0.0) {
+    for (size_t i = 0; i < m; ++i) log_weights[i] += out[i];
+    return;
+  }
+  // The mixture: log((1 − ε) L_i + ε U) with L_i = exp(out_i) / (N Z), U = (2π)^−k.
+  const bool home = cue != HomingCue::kCompass, compass = cue != HomingCue::kHomeVector;
+  const double log_nz = std::log(double(lp.size())) + (home ? LogVonMisesNormaliser(kappa_home) : 0.0) +
+                        (compass ? LogVonMisesNormaliser(kappa_compass) : 0.0);
+  const double log_uniform = std::log(outlier) - double(int(home) + int(compass)) * std::log(2.0 * kPi);
+  const double log_inlier = std::log1p(-outlier);
+  for (size_t i = 0; i < m; ++i) {
+    const double a_in = log_inlier + out[i] - log_nz;
+    const double hi = std::max(a_in, log_uniform), lo = std::min(a_in, log_uniform);
+    log_weights[i] += hi + std::log1p(std::exp(lo - hi));
+  }
 }
 
 }  // namespace
 
 void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement& m,
-                         double kappa_home, double kappa_compass, std::span<double> log_weights) {
+                         double kappa_home, double kappa_compass, std::span<double> log_weights,
+                         double outlier) {
   assert(log_weights.size() == static_cast<size_t>(current.size()));
   if (!m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) return;
   // A broken homing result (NaN angle) would turn every weight into NaN: it carries nothing.
   if (!std::isfinite(m.measurement.home_angle) || !std::isfinite(m.measurement.compass)) return;
   AddLogWeightsImpl(current, *m.landmark, m.measurement, m.cue, kappa_home, kappa_compass,
-                    log_weights);
+                    log_weights, outlier);
 }
 
 std::vector<double> HomingLogWeights(const ParticleCloud& current,
                                      std::span<const LandmarkMeasurement> measurements,
-                                     double kappa_home, double kappa_compass) {
+                                     double kappa_home, double kappa_compass, double outlier) {
   std::vector<double> lw(static_cast<size_t>(current.size()), 0.0);
   for (const LandmarkMeasurement& m : measurements)
-    AddHomingLogWeights(current, m, kappa_home, kappa_compass, lw);
+    AddHomingLogWeights(current, m, kappa_home, kappa_compass, lw, outlier);
   return lw;
 }
 

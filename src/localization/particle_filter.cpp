@@ -90,7 +90,7 @@ struct ParticleFilter::Impl {
     if (const auto* h = std::get_if<HomingCorrection>(&c.data)) {
       for (const StoredLandmark& l : h->landmarks) {
         LandmarkMeasurement m{l.measurement, &l.landmark, l.cue};
-        AddHomingLogWeights(cloud, m, options.kappa_home(), options.kappa_compass(), lw);
+        AddHomingLogWeights(cloud, m, options.kappa_home(), options.kappa_compass(), lw, options.homing_outlier);
       }
     } else {
       const auto& r = std::get<RangeCorrection>(c.data);

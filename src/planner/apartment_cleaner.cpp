@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "meander/core/angles.hpp"
+#include "meander/planner/edge_band.hpp"
 #include "meander/planner/footprint_checker.hpp"
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/transit_cost_map.hpp"
@@ -442,10 +443,19 @@ std::optional<Eigen::Vector2d> ApartmentCleaner::ExplorationGoal(const occupancy
       bool seen_before = false;
       for (const Eigen::Vector2d& e : explored_) seen_before = seen_before || (e - p).norm() < reach;
       if (seen_before) continue;
-      bool frontier = false;  // unknown floor within reach, in one of 8 directions
+      // Unknown floor within reach in one of 8 directions, with nothing seen occupied before it:
+      // unknown cells behind a wall (outside the apartment, inside furniture) open up nothing.
+      bool frontier = false;
       for (int k = 0; k < 8 && !frontier; ++k) {
-        const double a = k * kPi / 4;
-        frontier = grid.AtPoint(p + reach * Eigen::Vector2d(std::cos(a), std::sin(a))) == occupancy::CellState::kUnknown;
+        const Eigen::Vector2d dir(std::cos(k * kPi / 4), std::sin(k * kPi / 4));
+        for (double s = g.resolution; s <= reach + 1e-9; s += g.resolution) {
+          const occupancy::CellState st = grid.AtPoint(p + s * dir);
+          if (st == occupancy::CellState::kOccupied) break;
+          if (st == occupancy::CellState::kUnknown) {
+            frontier = true;
+            break;
+          }
+        }
       }
       if (!frontier) continue;
       const double cost = costs.CostTo(p);
@@ -563,6 +573,11 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     view.checker = &cand_checker;
     view.cleaned = cleaned_.get();
     view.parts = PlannerParts();
+    std::vector<uint8_t> deferred;
+    if (config_.cleaner.edge_pass && config_.cleaner.edge_defer_band > 0.0) {
+      deferred = EdgePassBand(grid, config_.cleaner.edge_defer_band);
+      view.deferred = &deferred;
+    }
     std::vector<PartCandidate> cands = generator.Generate(view);
     std::erase_if(cands, [this](const PartCandidate& c) { return Dropped(c); });
     decision.candidates = int(cands.size());
@@ -571,6 +586,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     const std::vector<PartCandidate> border_cands = std::move(cands);
     std::vector<RankedCandidate> ranked;
     const RankedCandidate* chosen = nullptr;
+    long worthwhile = 0;  // candidates worth a part, reachable or not
     TransitResult plan;
     std::optional<TransitCostMap> costs;
     // The full margin first; when nothing can be reached with it (the robot stands where a lane
@@ -601,6 +617,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
         decision.candidates += int(ff.size());
         all.insert(all.end(), ff.begin(), ff.end());
       }
+      worthwhile += std::count_if(all.begin(), all.end(), [&](const PartCandidate& c) { return objective.Worthwhile(c); });
       ranked = RankCandidates(all, *costs, objective);
       decision.ranked += int(ranked.size());
       choose();
@@ -610,6 +627,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
         std::vector<PartCandidate> ff = generator.GenerateFreeFloor(view);
         std::erase_if(ff, [this](const PartCandidate& c) { return Dropped(c); });
         decision.candidates += int(ff.size());
+        worthwhile += std::count_if(ff.begin(), ff.end(), [&](const PartCandidate& c) { return objective.Worthwhile(c); });
         ranked = RankCandidates(ff, *costs, objective);
         decision.ranked += int(ranked.size());
         choose();
@@ -651,7 +669,9 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
         continue;
       }
     }
-    if (!chosen && stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
+    // Backing out only helps when something worth a part is left that could not be reached from
+    // here; with nothing left, the backups (up to 63 m) would only sweep cleaned floor again.
+    if (!chosen && worthwhile > 0 && stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
       // Nothing reachable from here (a lane or a bump left the body in a corner of its own
       // belief, among the legs of a chair, say): back out the way it came, 1 m, then 2 (the
       // exact way, loops and all: a trail with loops cut may cut through the legs), then along
@@ -748,6 +768,12 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 
   if (config_.cleaner.edge_pass) EdgePass(plan_to, on_cycle);
   if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
+  if (config_.cleaner.edge_pass && edge_pass_.end == "no_way_to_dock" && !OutOfTime()) {
+    // The sweeps have taken the body elsewhere (a way to the dock that bumped into the same
+    // chair twenty times may open from there): the pass again, and the sweeps after it.
+    EdgePass(plan_to, on_cycle);
+    if (config_.cleaner.sweeps && edge_pass_.end != "no_way_to_dock") SweepUp(plan_to, on_cycle);
+  }
 
   // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
   status_.mode = CleanerMode::kReturn;
@@ -791,7 +817,11 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     }
     const std::vector<Eigen::Vector2d> trail = TrailHome();
     if (trail.size() < 2) break;
+    const double before = transit_length_;
     there = Follow(trail, dock_.theta, on_cycle);
+    // The trail, too, may start into what the body is wedged against (measured: apartment_a,
+    // noise model, seed 2: twelve trails home bumping at once at the same place).
+    if (!there && bumped_ && transit_length_ - before < config_.cleaner.escape_distance) Escape(on_cycle);
   }
   return there;
 }

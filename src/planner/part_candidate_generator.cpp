@@ -450,6 +450,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
                 seen[idx] = 1;
                 const CellState st = belief.cells[idx];
                 if (st == CellState::kOccupied) continue;
+                if (view.deferred && (*view.deferred)[idx]) continue;
                 if (view.cleaned->PassesAt(g.CellCenter(cc, rr)) > 0) continue;
                 gain_cells += st == CellState::kFree ? 1.0 : o.unknown_weight;
               }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -123,6 +124,54 @@ TEST(HomingLogWeights, InvalidMeasurementAddsNothing) {
   std::vector<double> lw(10, 1.5);
   AddHomingLogWeights(cur, {homing::HomingMeasurement{}, &lm, HomingCue::kBoth}, 100, 100, lw);
   for (double v : lw) EXPECT_EQ(v, 1.5);
+}
+
+TEST(HomingLogWeights, OutlierMixtureMatchesItsFormula) {
+  // w_i = (1 - eps) (1/N) sum_j p_ij / Z + eps / (2 pi)^k, Z = prod (2 pi I0(kappa)), k cues.
+  Rng rng(17);
+  const ParticleCloud cur = GaussianCloud({0.0, 0.0, 0.2}, 0.1, 0.2, 30, rng);
+  const ParticleCloud lm = GaussianCloud({0.5, 0.3, 3.0}, 0.05, 0.1, 25, rng);
+  const homing::HomingMeasurement m{true, 0.6, 2.7, 0.0};
+  const double eps = 0.05;
+  for (HomingCue cue : {HomingCue::kCompass, HomingCue::kHomeVector, HomingCue::kBoth}) {
+    for (double kappa : {2.0, 100.0}) {
+      std::vector<double> lw(30, 0.0);
+      AddHomingLogWeights(cur, {m, &lm, cue}, kappa, kappa, lw, eps);
+      const int k = cue == HomingCue::kBoth ? 2 : 1;
+      const long double log_z = k * std::log(2.0L * kPi * std::cyl_bessel_i(0.0L, static_cast<long double>(kappa)));
+      for (int i = 0; i < cur.size(); ++i) {
+        const long double in = std::exp(DirectLogWeight(cur[i], lm, m, kappa, kappa, cue) - log_z) / lm.size();
+        const long double want = std::log((1.0L - eps) * in + eps / std::pow(2.0L * kPi, k));
+        EXPECT_NEAR(lw[static_cast<size_t>(i)], static_cast<double>(want), 1e-9 * (1.0 + std::abs(double(want))))
+            << "particle " << i << " cue " << int(cue) << " kappa " << kappa;
+      }
+    }
+  }
+}
+
+TEST(HomingLogWeights, OutlierMixtureLeavesAWildResultAlmostWithoutWeight) {
+  // A compass 1.5 rad off every particle's prediction: eq. 6 at kappa = 100 still ranks the
+  // particles by it (the cloud's edge toward the outlier takes all the weight); the mixture
+  // leaves them nearly even. A consistent result is used as before.
+  Rng rng(19);
+  const Pose2 truth{1.0, 0.0, 0.0};
+  const ParticleCloud cur = GaussianCloud(truth, 0.03, 0.05, 100, rng);
+  const ParticleCloud lm = GaussianCloud({1.0, 0.3, kPi}, 0.005, 0.005, 100, rng);
+  homing::HomingMeasurement wild = Perfect(truth, lm.Estimate());
+  wild.compass = WrapAngle(wild.compass + 1.5);
+  const std::vector<LandmarkMeasurement> ms{{wild, &lm, HomingCue::kBoth}};
+  auto max_weight = [](const std::vector<double>& lw) {
+    const std::vector<double> w = NormalizeLogWeights(lw);
+    return *std::max_element(w.begin(), w.end());
+  };
+  EXPECT_GT(max_weight(HomingLogWeights(cur, ms, 100.0, 100.0)), 0.2);
+  EXPECT_LT(max_weight(HomingLogWeights(cur, ms, 100.0, 100.0, 0.05)), 0.02);
+  const std::vector<LandmarkMeasurement> good{{Perfect(truth, lm.Estimate()), &lm, HomingCue::kBoth}};
+  const std::vector<double> w0 = NormalizeLogWeights(HomingLogWeights(cur, good, 100.0, 100.0));
+  const std::vector<double> w1 = NormalizeLogWeights(HomingLogWeights(cur, good, 100.0, 100.0, 0.05));
+  double diff = 0.0;
+  for (size_t i = 0; i < w0.size(); ++i) diff += std::abs(w0[i] - w1[i]);
+  EXPECT_LT(diff, 0.1);  // total variation between the two weightings
 }
 
 // One correction with resampling, as the filter does it.

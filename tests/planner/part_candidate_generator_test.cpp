@@ -5,6 +5,7 @@
 #include <map>
 
 #include "meander/core/angles.hpp"
+#include "meander/planner/edge_band.hpp"
 #include "meander/planner/part_ranking.hpp"
 #include "testing/belief_maps.hpp"
 
@@ -272,6 +273,36 @@ TEST(PartCandidateGenerator, WallCandidatesRunAlongEachUncleanedWallCloseToIt) {
     if (c.border == BorderKind::kAlongWall && std::abs(std::sin(c.start.theta)) < 1e-9) {
       EXPECT_GT(c.start.y, 0.4) << c;  // none along the y = 0 wall
     }
+}
+
+TEST(PartCandidateGenerator, FloorLeftToTheEdgePassIsNoGain) {
+  // The band along the room's walls (EdgePassBand) is deferred to the edge pass: a candidate
+  // along a wall gains only its lanes' floor beyond the band, one in the open keeps its gain.
+  Scene s = RoomWithOnePart();
+  PartCandidateOptions o;
+  o.frontier_candidates = false;
+  const PartCandidateGenerator gen(o);
+  const auto before = gen.GenerateFreeFloor(s.view);
+  const std::vector<uint8_t> band = EdgePassBand(s.belief, 0.25);
+  // The band: cells near the walls, none in the middle of the room.
+  int c = 0, r = 0;
+  s.belief.geometry.CellOf(3.0, 0.8, &c, &r);
+  EXPECT_FALSE(band[s.belief.geometry.Index(c, r)]);
+  s.belief.geometry.CellOf(3.0, 0.15, &c, &r);
+  EXPECT_TRUE(band[s.belief.geometry.Index(c, r)]);
+  s.view.deferred = &band;
+  const auto after = gen.GenerateFreeFloor(s.view);
+  ASSERT_EQ(before.size(), after.size());
+  int walls = 0;
+  for (size_t i = 0; i < before.size(); ++i) {
+    EXPECT_LE(after[i].gain_m2, before[i].gain_m2 + 1e-12) << after[i];
+    if (after[i].border == BorderKind::kAlongWall) {
+      ++walls;
+      // The first lane, body 0.19-0.25 m from the wall, sweeps the band: at least 0.1 m^2 less.
+      EXPECT_LT(after[i].gain_m2, before[i].gain_m2 - 0.1) << after[i];
+    }
+  }
+  EXPECT_GT(walls, 0);
 }
 
 TEST(PartRanking, NearerOfEqualCandidatesWinsAndSmallGainsAreDropped) {

@@ -32,12 +32,22 @@ struct LandmarkMeasurement {
 // Adds log w_i^L (eq. 6, unnormalised; the constant 1/M of eq. 5 dropped) for one landmark to
 // log_weights[i], i over the current cloud. Invalid measurements (measurement.valid == false, or
 // a non-finite angle) add nothing. kappa_* = 1/σ².
+//
+// outlier = ε > 0 makes the likelihood a mixture (not in the paper): with probability ε the
+// homing result is unrelated to the pose (uniform over its angles), else von Mises as above:
+//   w_i^L = (1 − ε) · (1/M) Σ_j p_ij / Z + ε / (2π)^k,   Z = Π_cues 2π I0(κ),  k = cues used.
+// Min-warping fails now and then (a repeated texture, furniture seen from a new side: 16 % of
+// its compass values along apartment walls are off by more than 0.3 rad, docs/RESULTS.md
+// session 5); with κ = 100 one such result outweighs everything and drags the cloud to its
+// edge. With ε = 0.05 a result more than about 0.35 rad from every particle's prediction
+// leaves the weights almost even. ε = 0: the paper's eq. 6, bit for bit.
 void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement& m,
-                         double kappa_home, double kappa_compass, std::span<double> log_weights);
+                         double kappa_home, double kappa_compass, std::span<double> log_weights,
+                         double outlier = 0.0);
 
 // log w_i = Σ_L log w_i^L over all landmarks of one correction step (eq. 7, superposition §3.3.4).
 std::vector<double> HomingLogWeights(const ParticleCloud& current,
                                      std::span<const LandmarkMeasurement> measurements,
-                                     double kappa_home, double kappa_compass);
+                                     double kappa_home, double kappa_compass, double outlier = 0.0);
 
 }  // namespace meander::localization

@@ -77,6 +77,9 @@ struct PlanningView {
   const FootprintChecker* checker = nullptr;            // over *belief, the robot's radius
   const occupancy::PortCoverage* cleaned = nullptr;     // port at the estimated poses
   std::vector<PlannerPart> parts;                       // the parts done so far
+  // Cells of *belief's grid left to a later stage (non-zero: the band along obstacles that the
+  // edge pass will clean): no gain for a part. nullptr: none.
+  const std::vector<uint8_t>* deferred = nullptr;
 };
 
 class PartCandidateGenerator {
