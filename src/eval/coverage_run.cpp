@@ -36,7 +36,9 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.true_cleaned->AddPose(config.dock);
 
   // --- robot side: it knows its start pose (the dock, §3.1) and nothing else of the world ---
-  localization::ParticleFilter filter(config.filter, config.cleaner.robot, config.dock,
+  localization::ParticleFilterOptions filter_options = config.filter;
+  if (filter_options.homing_outlier < 0.0) filter_options.homing_outlier = homing->OutlierRate();
+  localization::ParticleFilter filter(filter_options, config.cleaner.robot, config.dock,
                                       Rng::ForPurpose(seed, "particle_filter"));
   topomap::TopoMetricMap map;
   topomap::LandmarkSelector landmarks(config.landmarks);

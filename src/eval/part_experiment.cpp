@@ -34,7 +34,9 @@ PartRunResult RunPartExperiment(const world::FloorPlan& plan, const PartExperime
   }
 
   // --- robot side: it knows its start pose (the dock, §3.1) and nothing else of the world ---
-  localization::ParticleFilter filter(config.filter, config.robot, config.start,
+  localization::ParticleFilterOptions filter_options = config.filter;
+  if (filter_options.homing_outlier < 0.0) filter_options.homing_outlier = homing->OutlierRate();
+  localization::ParticleFilter filter(filter_options, config.robot, config.start,
                                       Rng::ForPurpose(seed, "particle_filter"));
   topomap::TopoMetricMap map;
   topomap::LandmarkSelector landmarks(config.landmarks);

@@ -137,7 +137,7 @@ std::vector<PlannerPart> ApartmentCleaner::PlannerParts() const {
   return parts;
 }
 
-bool ApartmentCleaner::Dropped(const PartCandidate& c) const {
+bool ApartmentCleaner::Dropped(const PartCandidate& c, bool from_here) const {
   // A start the robot could not reach from here is not tried again from here, and after
   // max_drops failures (from anywhere) not at all; a part that ran and cleaned nothing counts
   // as max_drops at once (issue 5: "an unreachable candidate is dropped, not retried forever").
@@ -146,7 +146,7 @@ bool ApartmentCleaner::Dropped(const PartCandidate& c) const {
   for (const DroppedStart& d : dropped_) {
     if (d.start.DistanceTo(c.start) >= config_.cleaner.drop_radius || std::abs(AngleDiff(d.start.theta, c.start.theta)) >= 0.3)
       continue;
-    if ((d.from - here).norm() < config_.cleaner.retry_distance) return true;
+    if (from_here && (d.from - here).norm() < config_.cleaner.retry_distance) return true;
     strikes += d.strikes;
   }
   // Transits that bumped near this start count too: among a table's and chairs' legs the beams do
@@ -579,6 +579,13 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       view.deferred = &deferred;
     }
     std::vector<PartCandidate> cands = generator.Generate(view);
+    // Candidates worth a part that are not dropped for good (reachable from here or not, tried
+    // from here or not): while there are any, backing out elsewhere can help.
+    long worthwhile = 0;
+    auto count_worthwhile = [&](const std::vector<PartCandidate>& cs) {
+      for (const PartCandidate& c : cs) worthwhile += objective.Worthwhile(c) && !Dropped(c, false);
+    };
+    count_worthwhile(cands);
     std::erase_if(cands, [this](const PartCandidate& c) { return Dropped(c); });
     decision.candidates = int(cands.size());
 
@@ -586,7 +593,6 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     const std::vector<PartCandidate> border_cands = std::move(cands);
     std::vector<RankedCandidate> ranked;
     const RankedCandidate* chosen = nullptr;
-    long worthwhile = 0;  // candidates worth a part, reachable or not
     TransitResult plan;
     std::optional<TransitCostMap> costs;
     // The full margin first; when nothing can be reached with it (the robot stands where a lane
@@ -613,11 +619,11 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       std::vector<PartCandidate> all = border_cands;
       if (config_.cleaner.free_floor_always) {
         std::vector<PartCandidate> ff = generator.GenerateFreeFloor(view);
+        count_worthwhile(ff);
         std::erase_if(ff, [this](const PartCandidate& c) { return Dropped(c); });
         decision.candidates += int(ff.size());
         all.insert(all.end(), ff.begin(), ff.end());
       }
-      worthwhile += std::count_if(all.begin(), all.end(), [&](const PartCandidate& c) { return objective.Worthwhile(c); });
       ranked = RankCandidates(all, *costs, objective);
       decision.ranked += int(ranked.size());
       choose();
@@ -625,9 +631,9 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
         // No border candidate is worth a part (a tiny part beside furniture, say), but reachable
         // known-free floor may remain: do not give up while it does (issue 5).
         std::vector<PartCandidate> ff = generator.GenerateFreeFloor(view);
+        count_worthwhile(ff);
         std::erase_if(ff, [this](const PartCandidate& c) { return Dropped(c); });
         decision.candidates += int(ff.size());
-        worthwhile += std::count_if(ff.begin(), ff.end(), [&](const PartCandidate& c) { return objective.Worthwhile(c); });
         ranked = RankCandidates(ff, *costs, objective);
         decision.ranked += int(ranked.size());
         choose();

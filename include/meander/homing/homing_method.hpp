@@ -46,6 +46,9 @@ class HomingMethod {
                                  const std::optional<HomingPrediction>& prediction) = 0;
   // True when Views must carry images (min-warping); false for the noise model.
   virtual bool NeedsImages() const = 0;
+  // Share of results unrelated to the pose (wrong matches): the outlier component of the filter's
+  // homing likelihood when ParticleFilterOptions::homing_outlier is left to the method.
+  virtual double OutlierRate() const { return 0.0; }
 };
 
 }  // namespace meander::homing

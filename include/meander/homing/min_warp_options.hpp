@@ -34,9 +34,15 @@ struct MinWarpOptions {
   // "fast": integer tables, AVX2 when the CPU has it, else the portable loops; "portable": the
   // fast algorithm without intrinsics; "reference": plain scalar loops. All give the same result.
   std::string implementation = "fast";
+  // Share of results that are wrong matches, unrelated to the true pose: what the particle filter
+  // takes as its homing outlier rate (ParticleFilterOptions::homing_outlier). Measured on rendered
+  // pairs (docs/RESULTS.md, issue 4): 13 of 300 apartment pairs failed; along apartment walls
+  // 16 % of the compass values are beyond 0.3 rad.
+  double outlier_rate = 0.05;
 
   template <class V>
   void Visit(V& v) {
+    v("outlier_rate", outlier_rate, 0.0, 0.5, "share of wrong matches the filter allows for (0.05: measured, 13 of 300 apartment pairs)");
     v("steps_alpha", steps_alpha, 4, 3600, "movement-direction steps over 2π; must divide the image width (paper §2: 72)");
     v("steps_psi", steps_psi, 4, 3600, "orientation-change steps over 2π; must divide the image width (§2: 72)");
     v("w", w, 0.0, 1.0, "weight of the intensity term of the column distance J²(w), eq. 2 (§2: 0.1)");

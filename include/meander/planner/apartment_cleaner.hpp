@@ -383,7 +383,8 @@ class ApartmentCleaner {
   std::optional<Eigen::Vector2d> ExplorationGoal(const occupancy::OccupancyGrid2D& grid, const FootprintChecker& checker,
                                                  const TransitCostMap& costs, const Eigen::Vector2d& from) const;
   std::vector<PlannerPart> PlannerParts() const;
-  bool Dropped(const PartCandidate& c) const;
+  // from_here = false: only whether it is dropped for good (not merely from where the robot is).
+  bool Dropped(const PartCandidate& c, bool from_here = true) const;
 
   ApartmentCleanerConfig config_;
   control::RobotInterface& robot_;
