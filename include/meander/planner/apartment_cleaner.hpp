@@ -157,10 +157,13 @@ struct ApartmentCleanerOptions {
   // again only drives it further. Measured along walls, studio: a mean of about 0.1 (noise model)
   // and 0.15 (min-warping) while the estimate holds.
   double edge_lost_disagreement = 0.3;
-  // [m] with the edge pass on, floor this near an obstacle of the belief map is no part's gain:
-  // the pass's port reaches 0.02-0.32 m from the wall it follows, so a part chasing that band
-  // (two-lane parts along walls, each a transit) cleans it twice. 0: parts count it.
-  double edge_defer_band = 0.25;
+  // [m] with the edge pass on, floor this near an obstacle of the belief map is no part's gain
+  // (EdgePassBand): the pass's port reaches 0.02-0.32 m from the wall it follows, so a part
+  // chasing that band (two-lane parts along walls, each a transit) cleans it twice. 0: parts
+  // count it (the default). Measured with 0.25 (docs/RESULTS.md, session 6): repeated coverage
+  // 4-9 points lower, coverage up to 1 point lower with perfect localisation and 3-10 points
+  // lower with the noise model, where the floor left to the pass is lost with the pass.
+  double edge_defer_band = 0.0;
 
   template <class V>
   void Visit(V& v) {
@@ -225,7 +228,7 @@ struct ApartmentCleanerOptions {
     v("edge_loop_departure", edge_loop_departure, 0.0, 100.0, "... after having been this far from it [m] (1)");
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
     v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that end the edge pass as wedged (6)");
-    v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0.25; 0: counted)");
+    v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0: counted, the default; 0.25 repeats less, misses more)");
     v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.3)");
     v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps end the pass [m] (0.3)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
