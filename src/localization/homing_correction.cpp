@@ -172,39 +172,6 @@ void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement
                     log_weights, outlier);
 }
 
-std::vector<bool> CompassOutliers(std::span<const LandmarkMeasurement> measurements, double prior_heading,
-                                  double gate) {
-  std::vector<bool> out(measurements.size(), false);
-  if (gate <= 0.0) return out;
-  std::vector<double> votes{prior_heading};
-  std::vector<size_t> voter;  // measurement index of votes[k + 1]
-  for (size_t i = 0; i < measurements.size(); ++i) {
-    const LandmarkMeasurement& m = measurements[i];
-    if (m.cue == HomingCue::kHomeVector || !m.measurement.valid || m.landmark == nullptr || m.landmark->empty() ||
-        !std::isfinite(m.measurement.compass))
-      continue;
-    votes.push_back(WrapAngle(m.landmark->Estimate().theta - m.measurement.compass));
-    voter.push_back(i);
-  }
-  if (votes.size() < 3) return out;  // the prior and one landmark: no consensus either way
-  size_t medoid = 0;
-  double best = HUGE_VAL;
-  for (size_t a = 0; a < votes.size(); ++a) {
-    double sum = 0.0;
-    for (double v : votes) sum += std::abs(AngleDiff(v, votes[a]));
-    if (sum < best) {
-      best = sum;
-      medoid = a;
-    }
-  }
-  int support = 0;
-  for (double v : votes) support += std::abs(AngleDiff(v, votes[medoid])) <= gate;
-  if (support < 2) return out;
-  for (size_t k = 0; k < voter.size(); ++k)
-    out[voter[k]] = std::abs(AngleDiff(votes[k + 1], votes[medoid])) > gate;
-  return out;
-}
-
 std::vector<double> HomingLogWeights(const ParticleCloud& current,
                                      std::span<const LandmarkMeasurement> measurements,
                                      double kappa_home, double kappa_compass, double outlier) {

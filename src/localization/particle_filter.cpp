@@ -171,14 +171,7 @@ bool ParticleFilter::InHistory(StepId capture) const { return impl_->Find(captur
 bool ParticleFilter::CorrectHoming(std::span<const LandmarkMeasurement> measurements,
                                    StepId capture) {
   HomingCorrection h;
-  std::vector<bool> outlier(measurements.size(), false);
-  if (impl_->options.compass_gate > 0.0) {
-    if (const StepRecord* rec = impl_->Find(capture))
-      outlier = CompassOutliers(measurements, rec->corrected.Estimate().theta, impl_->options.compass_gate);
-  }
-  for (size_t i = 0; i < measurements.size(); ++i) {
-    const LandmarkMeasurement& m = measurements[i];
-    if (outlier[i]) continue;
+  for (const LandmarkMeasurement& m : measurements) {
     if (!m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) continue;
     if (!std::isfinite(m.measurement.home_angle) || !std::isfinite(m.measurement.compass)) continue;
     h.landmarks.push_back({m.measurement, *m.landmark, m.cue});

@@ -579,13 +579,13 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       view.deferred = &deferred;
     }
     std::vector<PartCandidate> cands = generator.Generate(view);
-    // Candidates worth a part that are not dropped for good (reachable from here or not, tried
-    // from here or not): while there are any, backing out elsewhere can help.
-    long worthwhile = 0;
-    auto count_worthwhile = [&](const std::vector<PartCandidate>& cs) {
-      for (const PartCandidate& c : cs) worthwhile += objective.Worthwhile(c) && !Dropped(c, false);
+    // Whether a candidate worth a part is left that is not dropped for good (reachable from here
+    // or not, tried from here or not): while one is, backing out elsewhere can help.
+    bool worthwhile_left = false;
+    auto note_worthwhile = [&](const std::vector<PartCandidate>& cs) {
+      for (const PartCandidate& c : cs) worthwhile_left = worthwhile_left || (objective.Worthwhile(c) && !Dropped(c, false));
     };
-    count_worthwhile(cands);
+    note_worthwhile(cands);
     std::erase_if(cands, [this](const PartCandidate& c) { return Dropped(c); });
     decision.candidates = int(cands.size());
 
@@ -619,7 +619,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       std::vector<PartCandidate> all = border_cands;
       if (config_.cleaner.free_floor_always) {
         std::vector<PartCandidate> ff = generator.GenerateFreeFloor(view);
-        count_worthwhile(ff);
+        note_worthwhile(ff);
         std::erase_if(ff, [this](const PartCandidate& c) { return Dropped(c); });
         decision.candidates += int(ff.size());
         all.insert(all.end(), ff.begin(), ff.end());
@@ -631,7 +631,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
         // No border candidate is worth a part (a tiny part beside furniture, say), but reachable
         // known-free floor may remain: do not give up while it does (issue 5).
         std::vector<PartCandidate> ff = generator.GenerateFreeFloor(view);
-        count_worthwhile(ff);
+        note_worthwhile(ff);
         std::erase_if(ff, [this](const PartCandidate& c) { return Dropped(c); });
         decision.candidates += int(ff.size());
         ranked = RankCandidates(ff, *costs, objective);
@@ -677,7 +677,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     }
     // Backing out only helps when something worth a part is left that could not be reached from
     // here; with nothing left, the backups (up to 63 m) would only sweep cleaned floor again.
-    if (!chosen && worthwhile > 0 && stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
+    if (!chosen && worthwhile_left && stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
       // Nothing reachable from here (a lane or a bump left the body in a corner of its own
       // belief, among the legs of a chair, say): back out the way it came, 1 m, then 2 (the
       // exact way, loops and all: a trail with loops cut may cut through the legs), then along
@@ -795,6 +795,15 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
   bool there = false;
   const size_t contacts_before = contacts_.size();
   int retraced = 0;
+  // A way home (planned or the trail) that bumps before it got anywhere is wedged against
+  // something: find a way out before the next attempt (measured: apartment_a, noise model,
+  // seed 2: twelve trails home bumping at once at the same place).
+  auto drive_home = [&](const std::vector<Eigen::Vector2d>& way) {
+    const double before = transit_length_;
+    const bool arrived = Follow(way, dock_.theta, on_cycle);
+    if (!arrived && bumped_ && transit_length_ - before < config_.cleaner.escape_distance) Escape(on_cycle);
+    return arrived;
+  };
   for (int attempt = 0; attempt < config_.cleaner.return_attempts && !there && !OutOfTime(); ++attempt) {
     if (bumped_) BackOff(on_cycle);
     // A planned path on the belief, around what the way home has bumped into so far ...
@@ -802,10 +811,7 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     const FootprintChecker checker(grid, config_.robot.radius());
     const TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
     if (plan.ok()) {
-      const double before = transit_length_;
-      there = Follow(plan.path, dock_.theta, on_cycle);
-      // Bumped before it got anywhere: wedged; find a way out before the next attempt.
-      if (!there && bumped_ && transit_length_ - before < config_.cleaner.escape_distance) Escape(on_cycle);
+      there = drive_home(plan.path);
       continue;
     }
     // ... or, when the belief walls the robot in (scans at drifted estimates), its own trail,
@@ -823,11 +829,7 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     }
     const std::vector<Eigen::Vector2d> trail = TrailHome();
     if (trail.size() < 2) break;
-    const double before = transit_length_;
-    there = Follow(trail, dock_.theta, on_cycle);
-    // The trail, too, may start into what the body is wedged against (measured: apartment_a,
-    // noise model, seed 2: twelve trails home bumping at once at the same place).
-    if (!there && bumped_ && transit_length_ - before < config_.cleaner.escape_distance) Escape(on_cycle);
+    there = drive_home(trail);
   }
   return there;
 }

@@ -174,30 +174,6 @@ TEST(HomingLogWeights, OutlierMixtureLeavesAWildResultAlmostWithoutWeight) {
   EXPECT_LT(diff, 0.1);  // total variation between the two weightings
 }
 
-TEST(CompassOutliers, TheOddOneOutIsDroppedAConsensusAgainstThePriorIsKept) {
-  Rng rng(23);
-  const Pose2 truth{1.0, 0.0, 0.0};
-  std::vector<ParticleCloud> lms;
-  for (double x : {0.7, 1.0, 1.3}) lms.push_back(GaussianCloud({x, 0.3, kPi}, 0.005, 0.005, 50, rng));
-  std::vector<LandmarkMeasurement> ms;
-  for (const ParticleCloud& l : lms) ms.push_back({Perfect(truth, l.Estimate()), &l, HomingCue::kBoth});
-  // All consistent: none dropped, whatever the gate.
-  for (bool o : CompassOutliers(ms, 0.0, 0.3)) EXPECT_FALSE(o);
-  // One wrong match, 0.8 rad off: dropped, the other two kept.
-  ms[1].measurement.compass = WrapAngle(ms[1].measurement.compass + 0.8);
-  EXPECT_EQ(CompassOutliers(ms, 0.0, 0.3), (std::vector<bool>{false, true, false}));
-  EXPECT_EQ(CompassOutliers(ms, 0.0, 0.0), (std::vector<bool>{false, false, false}));  // gate off
-  // A home-vector-only result has no compass vote and is never dropped.
-  ms[1].cue = HomingCue::kHomeVector;
-  EXPECT_EQ(CompassOutliers(ms, 0.0, 0.3), (std::vector<bool>{false, false, false}));
-  // The prior has drifted by 0.5 rad, the three landmarks agree: all of them are kept.
-  ms[1] = {Perfect(truth, lms[1].Estimate()), &lms[1], HomingCue::kBoth};
-  for (bool o : CompassOutliers(ms, 0.5, 0.3)) EXPECT_FALSE(o);
-  // The prior and a single landmark that disagree: no consensus, the landmark is kept.
-  const std::vector<LandmarkMeasurement> one{ms[0]};
-  EXPECT_EQ(CompassOutliers(one, 0.8, 0.3), (std::vector<bool>{false}));
-}
-
 // One correction with resampling, as the filter does it.
 ParticleCloud Correct(const ParticleCloud& cur, std::span<const LandmarkMeasurement> ms, Rng& rng) {
   const std::vector<double> w = NormalizeLogWeights(HomingLogWeights(cur, ms, 100.0, 100.0));

@@ -45,18 +45,6 @@ void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement
                          double kappa_home, double kappa_compass, std::span<double> log_weights,
                          double outlier = 0.0);
 
-// Which measurements of one step are compass outliers (not in the paper). Each measurement that
-// uses the compass votes for the robot's heading, θ_L − θ_C (θ_L: its landmark cloud's mean),
-// and the prior estimate votes too. The vote nearest all others (the medoid) and those within
-// `gate` [rad] of it are the consensus; when at least two votes agree, a measurement further
-// than `gate` from the medoid is an outlier. A drifted estimate outvoted by agreeing landmarks
-// is corrected as before, and a single landmark that disagrees with the prior is kept (no
-// consensus either way). Min-warping's wrong matches give a compass off by far more than its
-// usual error: 16 % beyond 0.3 rad along apartment walls (docs/RESULTS.md, session 5), each
-// pulling the cloud with κ = 100 as hard as a true result. gate <= 0: none is an outlier.
-std::vector<bool> CompassOutliers(std::span<const LandmarkMeasurement> measurements, double prior_heading,
-                                  double gate);
-
 // log w_i = Σ_L log w_i^L over all landmarks of one correction step (eq. 7, superposition §3.3.4).
 std::vector<double> HomingLogWeights(const ParticleCloud& current,
                                      std::span<const LandmarkMeasurement> measurements,
