@@ -230,6 +230,11 @@ void RegisterCleanCommand(CLI::App& app) {
         {"ompl_total_s", ompl_sum},
         {"transit_plans_failed", failed_plans},
     };
+    nlohmann::json by_motion = nlohmann::json::object();
+    for (const eval::MotionShare& ms : r.by_motion)
+      by_motion[ms.motion] = {{"length_m", ms.length_m}, {"cleaned_m2", ms.cleaned_m2}, {"repeated", ms.repeated}};
+    m["by_motion"] = by_motion;
+    m["transit_by_purpose_m"] = r.transit_by_purpose_m;
     io::WriteFileAtomic(dir + "metrics.json", m.dump(2) + "\n");
 
     std::ostringstream sum;
@@ -244,6 +249,19 @@ void RegisterCleanCommand(CLI::App& app) {
     sum << r.parts.size() << " parts, " << r.nodes << " map nodes, path " << Fixed(r.path_length_m, 1)
         << " m (transit " << Fixed(100 * transit_share, 1) << " %), " << r.turns << " turns, "
         << Fixed(r.sim_time_s / 60.0, 1) << " min simulated in " << Fixed(r.wall_time_s, 1) << " s\n";
+    sum << "path by motion (length, floor it alone swept, of that repeated):";
+    for (size_t k = 0; k < r.by_motion.size(); ++k) {
+      const eval::MotionShare& ms = r.by_motion[k];
+      sum << (k ? "; " : " ") << ms.motion << " " << Fixed(ms.length_m, 1) << " m, " << Fixed(ms.cleaned_m2, 1)
+          << " m^2, " << Fixed(100 * ms.repeated, 0) << " %";
+    }
+    sum << "\ntransit by purpose:";
+    const char* sep = " ";
+    for (const auto& [purpose, length] : r.transit_by_purpose_m) {
+      sum << sep << purpose << " " << Fixed(length, 1) << " m";
+      sep = ", ";
+    }
+    sum << "\n";
     sum << "edge pass along the walls: " << Fixed(r.edge_pass.length_m, 1) << " m, " << r.edge_pass.bumps
         << " bumps, ended: " << r.edge_pass.end << "\n";
     sum << (r.returned_home ? "returned to the dock by its own estimate" : "did NOT manage to return to the dock")

@@ -58,7 +58,11 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
                           : s.mode == planner::CleanerMode::kSweep ? kSweepStretch
                           : s.mode == planner::CleanerMode::kEdge  ? kEdgeStretch
                                                                    : kTransitStretch;
+    double* transit_length = nullptr;  // of this transit's purpose
+    if (s.mode == planner::CleanerMode::kTransit || s.mode == planner::CleanerMode::kReturn)
+      transit_length = &r.transit_by_purpose_m[s.mode == planner::CleanerMode::kReturn ? "home" : ToString(s.transit)];
     for (; seen < path.size(); ++seen) {
+      if (transit_length) *transit_length += path[seen].DistanceTo(path[seen - 1]);
       if (mode_part != current_mode_part || r.true_path.empty()) {
         r.true_path.push_back({mode_part, {path[seen - 1]}});
         current_mode_part = mode_part;
@@ -121,6 +125,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
     }
   }
   if (run > DegToRad(45.0)) ++r.turns;
+  r.by_motion = CoverageByMotion(r.floor, r.true_path, config.coverage.port_width);
   r.sim_time_s = robot.Now();
   r.collisions = robot.collisions();
   r.returned_home = cleaner.returned_home();

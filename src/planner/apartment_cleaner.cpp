@@ -40,6 +40,19 @@ const char* ToString(CleanerMode m) {
   return "?";
 }
 
+const char* ToString(TransitPurpose p) {
+  switch (p) {
+    case TransitPurpose::kNone: return "none";
+    case TransitPurpose::kToPart: return "to_part";
+    case TransitPurpose::kToSweep: return "to_sweep";
+    case TransitPurpose::kExploration: return "exploration";
+    case TransitPurpose::kBackup: return "backup";
+    case TransitPurpose::kToEdgePass: return "to_edge_pass";
+    case TransitPurpose::kRetreat: return "retreat";
+  }
+  return "?";
+}
+
 ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control::RobotInterface& robot,
                                    localization::ParticleFilter& filter, topomap::TopoMetricMap& map,
                                    topomap::LandmarkSelector& landmarks, homing::HomingMethod& homing,
@@ -161,7 +174,7 @@ void ApartmentCleaner::Drop(const Pose2& start, int strikes) {
 
 bool ApartmentCleaner::RunPart(const meander::PartSpec& spec, const std::function<void(const CleanerStatus&)>& on_cycle,
                                PartRecord record, int max_lanes) {
-  status_.mode = CleanerMode::kPart;
+  SetMode(CleanerMode::kPart);
   status_.part = spec.part_id;
   const double before = cleaned_->CleanedArea();
   meander::MeanderPartOptions part_options = config_.part;
@@ -273,7 +286,7 @@ void ApartmentCleaner::EdgePass(
     const std::function<void(const CleanerStatus&)>& on_cycle) {
   if (OutOfTime()) return;
   // To the dock, facing the way it faced at the start: beside the wall part 0 followed.
-  status_.mode = CleanerMode::kTransit;
+  SetTransit(TransitPurpose::kToEdgePass);
   if (bumped_) BackOff(on_cycle);
   if (!DriveToDock(plan_to, on_cycle)) {
     edge_pass_.end = "no_way_to_dock";
@@ -294,7 +307,7 @@ void ApartmentCleaner::EdgePass(
   const WallSide side = left <= right ? WallSide::kLeft : WallSide::kRight;
   WallFollower follower(config_.wall_follower, config_.robot.radius(), config_.robot.half_axle, robot_.CycleTime(), side);
 
-  status_.mode = CleanerMode::kEdge;
+  SetMode(CleanerMode::kEdge);
   const Eigen::Vector2d start = filter_.Estimate().position();
   double travelled = 0.0, since_scan = 0.0, since_correction = 0.0;
   bool departed = false, bumped = false;
@@ -346,7 +359,7 @@ void ApartmentCleaner::EdgePass(
                                                                        : "time";
   if (stuck || bumps > config_.cleaner.edge_pass_bumps) {
     const std::vector<Eigen::Vector2d> back = Retrace(1.0);
-    status_.mode = CleanerMode::kTransit;
+    SetTransit(TransitPurpose::kRetreat);
     if (back.size() >= 2) Follow(back, std::nullopt, on_cycle, &close_follower_);
   }
 }
@@ -663,7 +676,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       if (const auto goal = ExplorationGoal(grid, checker, *costs, est.position())) {
         ++explorations_;
         explored_.push_back(*goal);
-        status_.mode = CleanerMode::kTransit;
+        SetTransit(TransitPurpose::kExploration);
         const TransitResult p = plan_to(checker, est.position(), *goal);
         if (p.ok()) {
           Follow(p.path, std::nullopt, on_cycle);
@@ -687,7 +700,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       const bool retrace = stuck_ <= 2;
       const std::vector<Eigen::Vector2d> back = retrace ? Retrace(backup) : TrailBack(backup);
       if (back.size() >= 2) {
-        status_.mode = CleanerMode::kTransit;
+        SetTransit(TransitPurpose::kBackup);
         Follow(back, std::nullopt, on_cycle, retrace ? &close_follower_ : nullptr);
         continue;
       }
@@ -709,7 +722,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     if (!chosen) break;
 
     const PartCandidate cand = chosen->candidate;
-    status_.mode = CleanerMode::kTransit;
+    SetTransit(TransitPurpose::kToPart);
     const size_t contacts_before = contacts_.size();
     bool arrived = Follow(plan.path, cand.start.theta, on_cycle);
     for (int replan = 0; !arrived && replan < config_.cleaner.max_replans && !OutOfTime(); ++replan) {
@@ -782,12 +795,12 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   }
 
   // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
-  status_.mode = CleanerMode::kReturn;
+  SetMode(CleanerMode::kReturn);
   // The way home may take longer than what is left of max_sim_time.
   time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
   returned_home_ = DriveToDock(plan_to, on_cycle);
   if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
-  status_.mode = CleanerMode::kDone;
+  SetMode(CleanerMode::kDone);
   Cycle(on_cycle);
 }
 
@@ -874,7 +887,7 @@ void ApartmentCleaner::SweepUp(
       const std::vector<Eigen::Vector2d> back = Retrace(0.5 * (unstuck + 1));
       ++unstuck;
       if (back.size() >= 2) {
-        status_.mode = CleanerMode::kTransit;
+        SetTransit(TransitPurpose::kRetreat);
         Follow(back, std::nullopt, on_cycle, &close_follower_);
         continue;
       }
@@ -883,7 +896,7 @@ void ApartmentCleaner::SweepUp(
     unstuck = 0;
     const double before = fine_cleaned_->CleanedArea();
     const Eigen::Vector2d start = sp.path.front();
-    status_.mode = CleanerMode::kTransit;
+    SetTransit(TransitPurpose::kToSweep);
     bool there = true;
     if (sp.approach_m > config_.sweep.max_approach) {
       const TransitResult p = plan_to(checker, est.position(), start);
@@ -905,7 +918,7 @@ void ApartmentCleaner::SweepUp(
       there = Follow(way, std::nullopt, on_cycle, &close_follower_);
     }
     if (there) {
-      status_.mode = CleanerMode::kSweep;
+      SetMode(CleanerMode::kSweep);
       // A single station: a turn on the spot sweeps its disk.
       const std::optional<double> heading =
           sp.path.size() == 1 ? std::optional<double>(WrapAngle(filter_.Estimate().theta + kPi)) : std::nullopt;

@@ -64,6 +64,28 @@ TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
   }
   ASSERT_GT(band, 0u);
   EXPECT_GT(double(band_cleaned) / double(band), 0.75) << band_cleaned << " of " << band;
+
+  // The path by motion adds up to the whole path, the transit by purpose to the transit; no
+  // motion alone cleans more than all of them together, and the parts and the edge pass both ran.
+  ASSERT_EQ(r.by_motion.size(), 4u);
+  double by_motion = 0.0, by_purpose = 0.0;
+  for (const MotionShare& m : r.by_motion) {
+    by_motion += m.length_m;
+    EXPECT_LE(m.cleaned_m2, r.truth.cleaned_m2 + 1e-9) << m.motion;
+    EXPECT_GE(m.repeated, 0.0);
+    EXPECT_LE(m.repeated, 1.0);
+  }
+  for (const auto& [purpose, length] : r.transit_by_purpose_m) {
+    EXPECT_NE(purpose, "none") << length << " m of transit without a purpose";
+    by_purpose += length;
+  }
+  EXPECT_NEAR(by_motion, r.path_length_m, 1e-6);
+  EXPECT_NEAR(by_purpose, r.transit_length_m, 1e-6);
+  EXPECT_EQ(r.by_motion[0].motion, "parts");
+  EXPECT_GT(r.by_motion[0].cleaned_m2, 5.0);
+  EXPECT_EQ(r.by_motion[3].motion, "edge_pass");
+  EXPECT_NEAR(r.by_motion[3].length_m, r.edge_pass.length_m, 0.05 * r.edge_pass.length_m);
+  EXPECT_GT(r.transit_by_purpose_m.count("to_part"), 0u);  // the second room is a transit away
 }
 
 }  // namespace

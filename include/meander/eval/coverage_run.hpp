@@ -6,11 +6,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "meander/eval/coverage.hpp"
 #include "meander/eval/coverage_drawing.hpp"
+#include "meander/eval/motion_breakdown.hpp"
 #include "meander/eval/part_experiment.hpp"
 #include "meander/occupancy/grid_2d.hpp"
 #include "meander/planner/apartment_cleaner.hpp"
@@ -47,6 +50,9 @@ struct CleaningRunResult {
   std::vector<planner::DecisionRecord> decisions;
   double path_length_m = 0.0;               // true
   double transit_length_m = 0.0;            // true, transit and return
+  std::vector<MotionShare> by_motion;       // the path by motion, and what each cleaned alone
+  // [m] true transit path by what it was for (planner::TransitPurpose names; "home": the way back)
+  std::map<std::string, double> transit_by_purpose_m;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double dock_error_m = 0.0;                // true final position vs the dock

@@ -253,9 +253,22 @@ struct ApartmentCleanerConfig {
 
 enum class CleanerMode { kPart, kTransit, kEdge, kSweep, kReturn, kDone };
 const char* ToString(CleanerMode m);
+// What a transit (CleanerMode::kTransit) is for: the evaluation adds up the path by purpose, so
+// that a user sees where the floor is driven over again.
+enum class TransitPurpose {
+  kNone,
+  kToPart,       // to the next part's start
+  kToSweep,      // to a sweep's start
+  kExploration,  // to the edge of the known-free floor, when nothing is worth a part
+  kBackup,       // back along the trail, when nothing worth a part can be reached
+  kToEdgePass,   // to the dock, where the edge pass begins
+  kRetreat,      // out of a wedge (after an edge pass or a sweep got stuck)
+};
+const char* ToString(TransitPurpose p);
 
 struct CleanerStatus {
   CleanerMode mode = CleanerMode::kPart;
+  TransitPurpose transit = TransitPurpose::kNone;  // with mode kTransit
   int part = 0;                 // current (or last) part id
   int parts_done = 0;
   SimTime time = 0.0;           // [s]
@@ -336,6 +349,14 @@ class ApartmentCleaner {
   const CleanerStatus& status() const { return status_; }
 
  private:
+  void SetMode(CleanerMode m) {
+    status_.mode = m;
+    status_.transit = TransitPurpose::kNone;
+  }
+  void SetTransit(TransitPurpose p) {
+    status_.mode = CleanerMode::kTransit;
+    status_.transit = p;
+  }
   void Cycle(const std::function<void(const CleanerStatus&)>& on_cycle);
   void AbsorbNewNodes();
   void NoteEstimate();
