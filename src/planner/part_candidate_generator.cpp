@@ -435,7 +435,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
           }
           // Gain: uncleaned floor under the port along the predicted lanes, each cell once.
           std::vector<uint8_t> seen(g.size(), 0);
-          double gain_cells = 0.0;
+          double gain_cells = 0.0, swept_cells = 0.0;
           for (const auto& [a, b] : cand.predicted_lanes) {
             const Eigen::Vector2d along = (b - a).normalized(), across = Left(along);
             const double len = (b - a).norm();
@@ -450,6 +450,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
                 seen[idx] = 1;
                 const CellState st = belief.cells[idx];
                 if (st == CellState::kOccupied) continue;
+                swept_cells += 1.0;
                 if (view.deferred && (*view.deferred)[idx]) continue;
                 if (view.cleaned->PassesAt(g.CellCenter(cc, rr)) > 0) continue;
                 gain_cells += st == CellState::kFree ? 1.0 : o.unknown_weight;
@@ -457,6 +458,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
             }
           }
           cand.gain_m2 = gain_cells * g.cell_area();
+          cand.swept_m2 = swept_cells * g.cell_area();
           if (grp.free_floor && cand.gain_m2 <= 0.0) continue;  // seeded on cleaned floor, sweeping only that
           out.push_back(std::move(cand));
         }

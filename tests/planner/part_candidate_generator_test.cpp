@@ -305,6 +305,33 @@ TEST(PartCandidateGenerator, FloorLeftToTheEdgePassIsNoGain) {
   EXPECT_GT(walls, 0);
 }
 
+TEST(PartRanking, APartThatWouldMostlySweepCleanedFloorIsNotWorthIt) {
+  // Along the y = 0 wall, the first lane runs beside a cleaned strip (lane ends of an earlier
+  // part, say): its predicted lanes sweep floor of which only part is new.
+  Scene s = RoomWithOnePart();
+  for (double x = 0.2; x < 5.8; x += 0.02) s.cleaned->AddPose({x, 0.25, 0.0});
+  s.cleaned->Break();
+  PartCandidateOptions o;
+  o.frontier_candidates = false;
+  const auto cands = PartCandidateGenerator(o).GenerateFreeFloor(s.view);
+  ASSERT_FALSE(cands.empty());
+  for (const auto& c : cands) {
+    // Swept counts every free cell under the port once, cleaned or not: never less than the gain.
+    EXPECT_GE(c.swept_m2, c.gain_m2 - 1e-12) << c;
+    EXPECT_GT(c.swept_m2, 0.0) << c;
+  }
+  const TransitCostMap costs(*s.checker, {1.5, 2.25}, 0.04);
+  const auto all = RankCandidates(cands, costs, AreaVsTransitObjective());
+  AreaVsTransitOptions strict;
+  strict.min_new_share = 0.6;
+  const auto kept = RankCandidates(cands, costs, AreaVsTransitObjective(strict));
+  size_t expected = 0;
+  for (const auto& r : all) expected += r.candidate.gain_m2 >= 0.6 * r.candidate.swept_m2;
+  EXPECT_EQ(kept.size(), expected);
+  EXPECT_LT(kept.size(), all.size());  // the candidate over the cleaned strip is among those dropped
+  for (const auto& r : kept) EXPECT_GE(r.candidate.gain_m2, 0.6 * r.candidate.swept_m2) << r.candidate;
+}
+
 TEST(PartRanking, NearerOfEqualCandidatesWinsAndSmallGainsAreDropped) {
   const Scene s = RoomWithOnePart();
   const auto cands = PartCandidateGenerator(NoWallCandidates()).Generate(s.view);

@@ -55,6 +55,9 @@ struct PartCandidate {
   // the lane distance, each never longer than the one before (§10.1).
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> predicted_lanes;
   double gain_m2 = 0.0;         // [m^2] uncleaned floor the predicted part would sweep
+  // [m^2] all floor (cleaned or not, known free or unknown) the port would sweep along the
+  // predicted lanes, each cell once: swept_m2 - gain_m2 is what the part would clean again.
+  double swept_m2 = 0.0;
 };
 
 inline std::ostream& operator<<(std::ostream& os, const PartCandidate& c) {

@@ -28,11 +28,15 @@ struct AreaVsTransitOptions {
   // minimum area"). The strips along walls and beside furniture that are left after the big
   // parts are mostly this small: 0.05 m^2 is 1 m of a 5 cm strip.
   double min_gain = 0.05;
+  // A candidate whose predicted lanes sweep less than this share of new floor (gain / swept) is
+  // not worth a part. 0: any share.
+  double min_new_share = 0.0;
 
   template <class V>
   void Visit(V& v) {
     v("transit_weight", transit_weight, 0.0, 100.0, "cleaned-area cost of 1 m of transit [m^2/m] (port width 0.3)");
     v("min_gain", min_gain, 0.0, 1000.0, "smallest uncleaned area worth a new part [m^2] (0.05)");
+    v("min_new_share", min_new_share, 0.0, 1.0, "smallest share of new floor under a part's predicted lanes worth the part (0)");
   }
 };
 
@@ -43,7 +47,9 @@ class AreaVsTransitObjective : public PartObjective {
   double Score(const PartCandidate& c, double transit_length) const override {
     return c.gain_m2 - options_.transit_weight * transit_length;
   }
-  bool Worthwhile(const PartCandidate& c) const override { return c.gain_m2 >= options_.min_gain; }
+  bool Worthwhile(const PartCandidate& c) const override {
+    return c.gain_m2 >= options_.min_gain && c.gain_m2 >= options_.min_new_share * c.swept_m2;
+  }
 
  private:
   AreaVsTransitOptions options_;
