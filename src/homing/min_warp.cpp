@@ -254,6 +254,21 @@ HomingMeasurement ToMeasurement(const MinWarpResult& result) {
   return m;
 }
 
+bool OnWindowEdge(const MinWarpResult& result, const SearchWindow& window) {
+  const int n = result.steps_psi;
+  if (n <= 0 || window.psi_count >= n || window.psi_count < 3) return false;
+  const int offset = ((result.psi_index - window.psi_first) % n + n) % n;
+  return offset == 0 || offset == window.psi_count - 1;
+}
+
+HomingMeasurement SearchMeasurement(const ScalePlaneStack& stack, const MinWarpOptions& options,
+                                    const SearchWindow& window) {
+  const MinWarpResult r = MinWarp(stack, options, window);
+  HomingMeasurement m = ToMeasurement(r);
+  if (options.reject_window_edge && OnWindowEdge(r, window)) m.valid = false;
+  return m;
+}
+
 HomingPrediction ExchangeViews(const HomingPrediction& p) {
   return {WrapAngle(p.home_angle + kPi - p.compass), WrapAngle(-p.compass)};
 }
@@ -267,6 +282,7 @@ HomingMeasurement ExchangeViews(const HomingMeasurement& m) {
 
 HomingMeasurement CombineExchanged(const HomingMeasurement& forward, const HomingMeasurement& backward,
                                    const std::string& mode) {
+  if (!forward.valid || !backward.valid) return forward.valid ? forward : backward;
   if (mode == "better") return backward.match_value < forward.match_value ? backward : forward;
   HomingMeasurement r = forward;
   r.home_angle = WrapAngle(forward.home_angle + 0.5 * AngleDiff(backward.home_angle, forward.home_angle));
@@ -279,12 +295,12 @@ HomingMeasurement MinWarpHome(const Panorama& snapshot, const Panorama& current,
                               const std::optional<HomingPrediction>& prediction,
                               std::shared_ptr<const MinWarpGeometry> geometry) {
   const ScalePlaneStack forward = BuildScalePlanes(snapshot, current, options, geometry);
-  HomingMeasurement m = ToMeasurement(MinWarp(forward, options, MakeSearchWindow(options, prediction)));
+  HomingMeasurement m = SearchMeasurement(forward, options, MakeSearchWindow(options, prediction));
   if (options.exchange == "off") return m;
   std::optional<HomingPrediction> swapped;
   if (prediction) swapped = ExchangeViews(*prediction);
   const ScalePlaneStack backward = BuildScalePlanes(current, snapshot, options, forward.geometry_ptr());
-  const HomingMeasurement b = ToMeasurement(MinWarp(backward, options, MakeSearchWindow(options, swapped)));
+  const HomingMeasurement b = SearchMeasurement(backward, options, MakeSearchWindow(options, swapped));
   return CombineExchanged(m, ExchangeViews(b), options.exchange);
 }
 

@@ -15,12 +15,12 @@ HomingMeasurement MinWarpHoming::Home(const View& snapshot, const View& current,
   CheckMinWarpInput(s, c, options_, "min-warping views");
   if (!geometry_ || geometry_->width != s.width) geometry_ = BuildMinWarpGeometry(s.width, options_);
   BuildScalePlanesInto(s, c, options_, geometry_, forward_);
-  HomingMeasurement m = ToMeasurement(MinWarp(forward_, options_, MakeSearchWindow(options_, prediction)));
+  HomingMeasurement m = SearchMeasurement(forward_, options_, MakeSearchWindow(options_, prediction));
   if (options_.exchange == "off") return m;
   std::optional<HomingPrediction> swapped;
   if (prediction) swapped = ExchangeViews(*prediction);
   BuildScalePlanesInto(c, s, options_, geometry_, backward_);
-  const HomingMeasurement b = ToMeasurement(MinWarp(backward_, options_, MakeSearchWindow(options_, swapped)));
+  const HomingMeasurement b = SearchMeasurement(backward_, options_, MakeSearchWindow(options_, swapped));
   return CombineExchanged(m, ExchangeViews(b), options_.exchange);
 }
 

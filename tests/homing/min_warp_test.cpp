@@ -151,6 +151,52 @@ TEST(MinWarp, PredictedWindowFindsTheFullOptimumNearThePrediction) {
   EXPECT_EQ(none.psi_count, 72);
 }
 
+// A prediction whose compass is 1.2 rad off the truth puts the true optimum outside the ±π/4
+// window: the best inside lies on its edge, and with reject_window_edge that is no measurement.
+// A prediction 0.3 rad off leaves the optimum inside, valid either way.
+TEST(MinWarp, ABestOrientationOnTheWindowEdgeIsNoMeasurement) {
+  const CircularRoom room(2.0, 21);
+  const Pose2 s(0.2, -0.1, 0.3), c(0.5, 0.2, -0.4);
+  const Panorama vs = room.Render(s, 360, 30), vc = room.Render(c, 360, 30);
+  const HomingPrediction truth{CircularRoom::TrueHomeAngle(s, c), CircularRoom::TrueCompass(s, c)};
+  MinWarpOptions o;
+  const ScalePlaneStack st = BuildScalePlanes(vs, vc, o);
+  const HomingPrediction far{truth.home_angle, truth.compass + 1.2}, near{truth.home_angle, truth.compass + 0.3};
+  const SearchWindow wf = MakeSearchWindow(o, far), wn = MakeSearchWindow(o, near);
+  EXPECT_TRUE(OnWindowEdge(MinWarp(st, o, wf), wf));
+  EXPECT_FALSE(OnWindowEdge(MinWarp(st, o, wn), wn));
+  EXPECT_FALSE(OnWindowEdge(MinWarp(st, o, FullSearchWindow(o)), FullSearchWindow(o)));  // no edge
+  // Off by default (the paper's method): the edge result is returned, and it is wrong.
+  const HomingMeasurement kept = MinWarpHome(vs, vc, o, far);
+  ASSERT_TRUE(kept.valid);
+  EXPECT_GT(std::abs(AngleDiff(kept.compass, truth.compass)), 0.3);
+  o.reject_window_edge = true;
+  EXPECT_FALSE(MinWarpHome(vs, vc, o, far).valid);
+  const HomingMeasurement inside = MinWarpHome(vs, vc, o, near);
+  ASSERT_TRUE(inside.valid);
+  EXPECT_NEAR(AngleDiff(inside.compass, truth.compass), 0.0, 0.05);
+  // The homing method behind the filter's interface does the same.
+  MinWarpHoming homing{o};
+  const View a{1, 0.0, std::make_shared<Panorama>(vs)}, b{2, 1.0, std::make_shared<Panorama>(vc)};
+  EXPECT_FALSE(homing.Home(a, b, far).valid);
+  EXPECT_TRUE(homing.Home(a, b, near).valid);
+}
+
+// The edge of a window that wraps round ψ = 0.
+TEST(MinWarp, WindowEdgeWrapsRound) {
+  MinWarpResult r;
+  r.steps_psi = 72;
+  const SearchWindow w{0, 19, 65, 19};  // ψ steps 65 .. 71, 0 .. 11
+  for (int i : {65, 11}) {
+    r.psi_index = i;
+    EXPECT_TRUE(OnWindowEdge(r, w)) << i;
+  }
+  for (int i : {66, 71, 0, 10}) {
+    r.psi_index = i;
+    EXPECT_FALSE(OnWindowEdge(r, w)) << i;
+  }
+}
+
 TEST(MinWarp, ExchangeViewsIsItsOwnInverse) {
   const HomingMeasurement m{true, 1.0, -0.7, 5.0};
   const HomingMeasurement back = ExchangeViews(ExchangeViews(m));

@@ -55,6 +55,12 @@ MinWarpResult MinWarp(const ScalePlaneStack& stack, const MinWarpOptions& option
 
 // Home angle and compass in DESIGN.md §3's conventions (see the mapping above).
 HomingMeasurement ToMeasurement(const MinWarpResult& result);
+// Whether the best ψ lies on the first or last step of a window narrower than the full circle.
+bool OnWindowEdge(const MinWarpResult& result, const SearchWindow& window);
+// The search over `window` as a measurement: ToMeasurement, invalid when
+// options.reject_window_edge and the best ψ is on the window's edge.
+HomingMeasurement SearchMeasurement(const ScalePlaneStack& stack, const MinWarpOptions& options,
+                                    const SearchWindow& window);
 
 // With the images exchanged the snapshot is seen from the current position: its home angle h'
 // points from S toward C in the snapshot frame and its compass is c' = −c, so h = h' + π − c'

@@ -31,6 +31,11 @@ struct MinWarpOptions {
   // Refinement (off by default): refine the best (α, ψ) below the step size by a parabola
   // through the match values of the neighbouring steps, separately in α and ψ.
   bool subpixel = false;
+  // A best orientation change ψ on the edge of the predicted window is no measurement: it is the
+  // best inside the window, not an optimum, and the true one most likely lies outside (seen in
+  // the family apartment: compass results ±0.8 rad = ±π/4 from the prediction, two landmarks at
+  // a time, dragged the filter 1.5 rad off once its cloud had widened enough to follow them).
+  bool reject_window_edge = false;
   // "fast": integer tables, AVX2 when the CPU has it, else the portable loops; "portable": the
   // fast algorithm without intrinsics; "reference": plain scalar loops. All give the same result.
   std::string implementation = "fast";
@@ -52,6 +57,7 @@ struct MinWarpOptions {
     v("window_half_width", window_half_width, 0.01, 3.15, "half width of the predicted search window [rad] (§2: π/4)");
     v("elevation_model", elevation_model, {"linear", "tangent"}, "vertical magnification: row index (§2) or elevation tangent");
     v("exchange", exchange, {"off", "better", "average"}, "refinement: also search with the images exchanged");
+    v("reject_window_edge", reject_window_edge, "a best ψ on the edge of the predicted window is no measurement");
     v("subpixel", subpixel, "refinement: parabolic interpolation of the best (α, ψ) between steps");
     v("implementation", implementation, {"fast", "portable", "reference"}, "search code: fast (SIMD), portable, reference");
   }
