@@ -97,11 +97,7 @@ struct ParticleFilter::Impl {
       AddRangeLogWeights(cloud, r.scan, r.wall, options.sigma_range, options.range_max, options.range_gate, lw);
     }
     const std::vector<double> w = NormalizeLogWeights(lw);
-    ParticleCloud resampled = LowVarianceResample(cloud, w, c.u);
-    if (options.max_heading_step > 0.0 && std::holds_alternative<HomingCorrection>(c.data) &&
-        std::abs(AngleDiff(resampled.Estimate().theta, cloud.Estimate().theta)) > options.max_heading_step)
-      return;
-    cloud = std::move(resampled);
+    cloud = LowVarianceResample(cloud, w, c.u);
   }
 
   // Adds `c` to the record of step `capture` and recomputes that step and all later ones.

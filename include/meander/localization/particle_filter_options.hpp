@@ -22,11 +22,6 @@ struct ParticleFilterOptions {
   // method's own rate (HomingMethod::OutlierRate: min-warping 0.05, the noise model 0, whose
   // errors are von Mises by construction, so eq. 6 is its exact likelihood).
   double homing_outlier = -1.0;
-  // [rad] a homing correction that would turn the cloud's mean heading by more than this is not
-  // applied (a trust region): min-warping's errors are correlated between neighbouring views, so
-  // several landmarks can agree on the same wrong compass, the mixture above then does not help,
-  // and the lane controller turns the body after every such step. 0: no limit (the paper's filter).
-  double max_heading_step = 0.0;
   double range_max = 1.0;           // [m] sensor maximum range: expected reading of a beam that misses the wall (§5.2)
   // The caller (meander part) applies a range correction after every n-th prediction on the
   // first lane (§3.4: "approximately every 10th prediction step").
@@ -52,7 +47,6 @@ struct ParticleFilterOptions {
     v("sigma_range", sigma_range, 1e-4, 1.0, "range reading sigma [m] (§3.4: 0.01)");
     v("range_gate", range_gate, 0.0, 10.0, "a range reading further than this from the one expected at the mean pose is ignored [m] (0.05; 0: none, the paper's filter)");
     v("homing_outlier", homing_outlier, -1.0, 0.5, "share of homing results taken as outliers, uniform over their angles (-1: the homing method's, min-warping 0.05, noise model 0; 0: the paper's eq. 6)");
-    v("max_heading_step", max_heading_step, 0.0, 3.2, "a homing correction turning the mean heading by more than this is not applied [rad] (0: no limit)");
     v("range_max", range_max, 0.05, 100.0, "range sensor maximum range [m] (§5.2: about 1)");
     v("range_correction_interval", range_correction_interval, 1, 1000,
       "range correction after every n-th prediction on the first lane (§3.4: 10)");
