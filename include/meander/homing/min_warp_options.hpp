@@ -35,6 +35,8 @@ struct MinWarpOptions {
   // best inside the window, not an optimum, and the true one most likely lies outside (seen in
   // the family apartment: compass results ±0.8 rad = ±π/4 from the prediction, two landmarks at
   // a time, dragged the filter 1.5 rad off once its cloud had widened enough to follow them).
+  // Off: measured with 5 seeds (docs/RESULTS.md, session 7) it stops that collapse but costs
+  // apartment_a 4 points, where an edge result is sometimes the only compass there is.
   bool reject_window_edge = false;
   // "fast": integer tables, AVX2 when the CPU has it, else the portable loops; "portable": the
   // fast algorithm without intrinsics; "reference": plain scalar loops. All give the same result.

@@ -29,7 +29,9 @@ struct AreaVsTransitOptions {
   // parts are mostly this small: 0.05 m^2 is 1 m of a 5 cm strip.
   double min_gain = 0.05;
   // A candidate whose predicted lanes sweep less than this share of new floor (gain / swept) is
-  // not worth a part. 0: any share.
+  // not worth a part. 0: any share. Measured (docs/RESULTS.md, session 7): 0.4 halves the parts
+  // and takes 4-5 points off repeated coverage at the same coverage with perfect localisation,
+  // but costs the family apartment 5-6 points with the noise model and min-warping.
   double min_new_share = 0.0;
 
   template <class V>
