@@ -179,6 +179,11 @@ void RegisterCleanCommand(CLI::App& app) {
     draw.title = plan.name + ": the robot's occupancy map and estimated path (belief coverage " +
                  Fixed(100 * r.belief.coverage, 1) + " %)";
     eval::DrawBelief(plan, r.belief_grid, r.estimated_path, r.true_path, draw).SavePng(dir + "belief.png");
+    eval::DrawMotionBreakdown(r.by_motion, r.transit_by_purpose_m, r.truth.cleanable_m2,
+                              plan.name + ": path " + Fixed(r.path_length_m, 1) + " m, coverage " +
+                                  Fixed(100 * r.truth.coverage, 1) + " %, repeated " + Fixed(100 * r.truth.repeated, 1) +
+                                  " %")
+        .SavePng(dir + "motion.png");
     eval::WriteCoverageCountMap(*r.true_cleaned, dir + "coverage.yaml");
     occupancy::WriteRosOccupancyMap(r.belief_grid, dir + "occupancy.yaml");
     io::WriteFileAtomic(dir + "occupancy.bt", r.occupancy_bt);

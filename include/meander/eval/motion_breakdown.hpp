@@ -5,11 +5,13 @@
 // bands the parts already swept; this splits the path so that a user comparing strategies sees
 // which of these it is.
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "meander/eval/coverage.hpp"
 #include "meander/eval/coverage_drawing.hpp"
+#include "meander/io/canvas.hpp"
 
 namespace meander::eval {
 
@@ -23,5 +25,12 @@ struct MotionShare {
 // One entry per motion, in the order above (a motion the run never used has length 0).
 std::vector<MotionShare> CoverageByMotion(const CleanableFloor& floor, const std::vector<PathStretch>& path,
                                           double port_width);
+
+// The breakdown as a picture (motion.png): a bar per motion for its path, the transit split by
+// purpose, and a bar per motion for the floor it alone swept (the repeated share darker) against
+// the cleanable floor.
+io::Canvas DrawMotionBreakdown(const std::vector<MotionShare>& by_motion,
+                               const std::map<std::string, double>& transit_by_purpose_m, double cleanable_m2,
+                               const std::string& title);
 
 }  // namespace meander::eval
