@@ -30,7 +30,7 @@ struct AreaVsTransitOptions {
   double min_gain = 0.05;
   // A candidate whose predicted lanes sweep less than this share of new floor (gain / swept) is
   // not worth a part. 0: any share. Measured (docs/RESULTS.md, session 7): 0.4 halves the parts
-  // and takes 4-5 points off repeated coverage at the same coverage with perfect localisation,
+  // and takes 3-5 points off repeated coverage at the same coverage with perfect localisation,
   // but costs the family apartment 5-6 points with the noise model and min-warping.
   double min_new_share = 0.0;
 
