@@ -223,6 +223,8 @@ void RegisterCleanCommand(CLI::App& app) {
         {"turns", r.turns},
         {"turn_angle_rad", r.turn_angle_rad},
         {"dock_error_m", r.dock_error_m},
+        {"final_position_error_m", r.final_position_error_m},
+        {"final_heading_error_rad", r.final_heading_error_rad},
         {"wheel_scale", r.wheel_scale},
         {"returned_home", r.returned_home},
         {"edge_pass_m", r.edge_pass.length_m},
@@ -271,6 +273,8 @@ void RegisterCleanCommand(CLI::App& app) {
         << " bumps, ended: " << r.edge_pass.end << "\n";
     sum << (r.returned_home ? "returned to the dock by its own estimate" : "did NOT manage to return to the dock")
         << "; truly " << Fixed(r.dock_error_m, 3) << " m from it; " << r.collisions << " collisions\n";
+  sum << "final estimate: " << Fixed(r.final_position_error_m, 3) << " m and " << Fixed(r.final_heading_error_rad, 3)
+      << " rad off the true pose\n";
     io::WriteFileAtomic(dir + "summary.txt", sum.str());
     std::fputs(sum.str().c_str(), stdout);
   });

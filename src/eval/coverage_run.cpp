@@ -131,6 +131,8 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.returned_home = cleaner.returned_home();
   r.edge_pass = cleaner.edge_pass();
   r.dock_error_m = robot.true_pose().DistanceTo(config.dock);
+  r.final_position_error_m = filter.Estimate().DistanceTo(robot.true_pose());
+  r.final_heading_error_rad = AngleDiff(filter.Estimate().theta, robot.true_pose().theta);
   r.wheel_scale = filter.wheel_scale();
   r.nodes = map.size();
   nlohmann::json nodes = nlohmann::json::array();

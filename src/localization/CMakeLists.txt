@@ -1,6 +1,6 @@
 # Robot side: the particle filter (paper §3). Never links world/sim/eval.
 meander_add_module(localization
-  SOURCES particle_cloud.cpp odometry_model.cpp homing_correction.cpp range_correction.cpp
+  SOURCES particle_cloud.cpp odometry_model.cpp homing_correction.cpp range_correction.cpp map_range_correction.cpp
           resampling.cpp particle_filter.cpp wheel_calibration.cpp
   PUBLIC_DEPS meander::core)
 # No errno from sqrt/exp in the inner loops: lets the compiler vectorise them (results unchanged).

@@ -31,8 +31,12 @@ struct RangeCorrection {
   RangeScan scan;
   WallLine wall;
 };
+struct MapRangeCorrection {
+  RangeScan scan;
+  std::shared_ptr<const LikelihoodField> field;
+};
 struct Correction {
-  std::variant<HomingCorrection, RangeCorrection> data;
+  std::variant<HomingCorrection, RangeCorrection, MapRangeCorrection> data;
   double u = 0.0;  // the low-variance resampling draw
 };
 
@@ -79,6 +83,14 @@ struct ParticleFilter::Impl {
     history.push_back(std::move(base));
   }
 
+  MapRangeParameters MapParameters() const {
+    MapRangeParameters p;
+    p.sigma = options.sigma_map;
+    p.outlier = options.map_outlier;
+    p.gate = options.map_gate;
+    return p;
+  }
+
   StepRecord* Find(StepId s) {
     if (history.empty() || s < history.front().id || s > history.back().id) return nullptr;
     return &history[static_cast<size_t>(s - history.front().id)];
@@ -92,9 +104,11 @@ struct ParticleFilter::Impl {
         LandmarkMeasurement m{l.measurement, &l.landmark, l.cue};
         AddHomingLogWeights(cloud, m, options.kappa_home(), options.kappa_compass(), lw, options.homing_outlier);
       }
+    } else if (const auto* r = std::get_if<RangeCorrection>(&c.data)) {
+      AddRangeLogWeights(cloud, r->scan, r->wall, options.sigma_range, options.range_max, options.range_gate, lw);
     } else {
-      const auto& r = std::get<RangeCorrection>(c.data);
-      AddRangeLogWeights(cloud, r.scan, r.wall, options.sigma_range, options.range_max, options.range_gate, lw);
+      const auto& mr = std::get<MapRangeCorrection>(c.data);
+      AddMapRangeLogWeights(cloud, mr.scan, *mr.field, MapParameters(), lw);
     }
     const std::vector<double> w = NormalizeLogWeights(lw);
     cloud = LowVarianceResample(cloud, w, c.u);
@@ -188,6 +202,19 @@ bool ParticleFilter::CorrectRange(const RangeScan& scan, const WallLine& wall, S
   if (!(wall.direction.norm() > 0.0))
     throw std::invalid_argument("ParticleFilter::CorrectRange: wall direction must be non-zero");
   impl_->AddCorrection(Correction{RangeCorrection{scan, wall}, 0.0}, capture);
+  return true;
+}
+
+bool ParticleFilter::CorrectMapRange(const RangeScan& scan, std::shared_ptr<const LikelihoodField> field,
+                                     StepId capture) {
+  if (field == nullptr) return false;
+  // Whether any reading would be used, at the cloud of the capture step (as Apply will see it).
+  const StepRecord* rec = impl_->Find(capture);
+  if (rec == nullptr)
+    throw std::out_of_range("ParticleFilter::CorrectMapRange: capture step " + std::to_string(capture) + " not in history");
+  std::vector<double> probe(static_cast<size_t>(rec->corrected.size()), 0.0);
+  if (AddMapRangeLogWeights(rec->corrected, scan, *field, impl_->MapParameters(), probe) == 0) return false;
+  impl_->AddCorrection(Correction{MapRangeCorrection{scan, std::move(field)}, 0.0}, capture);
   return true;
 }
 

@@ -240,6 +240,7 @@ void MeanderPart::CaptureNode(bool correct) {
   p.node.view = robot_.CaptureView();
   p.node.ranges = robot_.ReadRanges();
   p.node.stamp = p.node.view.stamp;
+  if (spec_.before_node) spec_.before_node(p.node.ranges);
   const auto prev = PreviousLane();
   if (correct && options_.corrections && prev) {
     const Pose2 est = filter_.Estimate();

@@ -9,6 +9,7 @@
 #include "meander/core/angles.hpp"
 #include "meander/planner/edge_band.hpp"
 #include "meander/planner/footprint_checker.hpp"
+#include "meander/planner/map_likelihood_field.hpp"
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 
@@ -179,7 +180,13 @@ bool ApartmentCleaner::RunPart(const meander::PartSpec& spec, const std::functio
   const double before = cleaned_->CleanedArea();
   meander::MeanderPartOptions part_options = config_.part;
   if (max_lanes > 0) part_options.max_lanes = std::min(part_options.max_lanes, max_lanes);
-  meander::MeanderPart part(part_options, config_.controller, config_.robot, spec, robot_, filter_, map_,
+  meander::PartSpec with_hook = spec;
+  if (config_.cleaner.map_correction && config_.cleaner.map_correction_parts)
+    with_hook.before_node = [this](const RangeScan& scan) {
+      since_map_correction_ += config_.part.node_distance;
+      CorrectAgainstMap(scan);
+    };
+  meander::MeanderPart part(part_options, config_.controller, config_.robot, with_hook, robot_, filter_, map_,
                             landmarks_, homing_);
   while (part.Step()) {
     Cycle(on_cycle);
@@ -251,9 +258,14 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
 void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* since_correction) {
   *since_scan += moved;
   *since_correction += moved;
+  since_field_ += moved;
+  since_map_correction_ += moved;
   if (*since_scan >= config_.cleaner.scan_spacing) {
     *since_scan = 0.0;
-    occupancy_.InsertScan(filter_.Estimate(), robot_.ReadRanges());
+    const RangeScan scan = robot_.ReadRanges();
+    // Against the map as it was before this scan: a scan matched against itself says nothing.
+    if (config_.cleaner.map_correction) CorrectAgainstMap(scan);
+    occupancy_.InsertScan(filter_.Estimate(), scan);
   }
   if (config_.cleaner.corrections && *since_correction >= config_.cleaner.transit_correction_distance) {
     *since_correction = 0.0;
@@ -279,6 +291,21 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
       filter_.CorrectHoming(ms, filter_.step());
     }
   }
+}
+
+void ApartmentCleaner::CorrectAgainstMap(const RangeScan& scan) {
+  if (since_map_correction_ < config_.cleaner.map_correction_spacing) return;
+  since_map_correction_ = 0.0;
+  if (field_ == nullptr || since_field_ >= config_.cleaner.map_field_refresh || field_parts_ != parts_.size()) {
+    occupancy::ProjectionOptions po;
+    po.resolution = config_.cleaner.belief_resolution;
+    po.z_min = 0.0;
+    po.z_max = config_.robot.height;
+    field_ = std::make_shared<const localization::LikelihoodField>(MapLikelihoodField(occupancy_.Project(po)));
+    since_field_ = 0.0;
+    field_parts_ = parts_.size();
+  }
+  filter_.CorrectMapRange(scan, field_, filter_.step());
 }
 
 void ApartmentCleaner::EdgePass(

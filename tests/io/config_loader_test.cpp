@@ -26,8 +26,13 @@ struct DemoOptions {
 
 class ConfigLoaderTest : public ::testing::Test {
  protected:
+  // The files live in a folder of this process, removed after each test.
+  void TearDown() override { std::filesystem::remove_all(Dir()); }
+  static std::filesystem::path Dir() {
+    return std::filesystem::temp_directory_path() / ("meander_cfg_" + std::to_string(::getpid()));
+  }
   std::string Write(const std::string& text) {
-    const auto dir = std::filesystem::temp_directory_path() / ("meander_cfg_" + std::to_string(::getpid()));
+    const auto dir = Dir();
     std::filesystem::create_directories(dir);
     const auto path = dir / ("c" + std::to_string(n_++) + ".yaml");
     std::ofstream(path) << text;

@@ -56,6 +56,8 @@ struct CleaningRunResult {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double dock_error_m = 0.0;                // true final position vs the dock
+  double final_position_error_m = 0.0;      // the robot's final estimate vs its true position
+  double final_heading_error_rad = 0.0;     // the same for the heading (estimate − truth, wrapped)
   double wheel_scale = 0.0;                 // the differential wheel scale the filter learned (robot side)
   bool returned_home = false;
   planner::EdgePassRecord edge_pass;        // robot side: how the edge pass went

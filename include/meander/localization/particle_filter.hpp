@@ -21,6 +21,7 @@
 #include "meander/core/robot_geometry.hpp"
 #include "meander/core/sensor_data.hpp"
 #include "meander/localization/homing_correction.hpp"
+#include "meander/localization/map_range_correction.hpp"
 #include "meander/localization/particle_cloud.hpp"
 #include "meander/localization/particle_filter_options.hpp"
 #include "meander/localization/range_correction.hpp"
@@ -66,6 +67,11 @@ class ParticleFilter {
   // Range correction (§3.4) for the scan taken at step `capture`, likewise delayed-capable.
   // Returns false and changes nothing when the scan has no hit reading with a finite range.
   bool CorrectRange(const RangeScan& scan, const WallLine& wall, StepId capture);
+
+  // Range correction against the robot's own map (map_range_correction.hpp) for the scan taken
+  // at step `capture`; the field is shared, not copied, and kept for replays. Returns false and
+  // changes nothing when no reading is used (none hit, or all end far from the map).
+  bool CorrectMapRange(const RangeScan& scan, std::shared_ptr<const LikelihoodField> field, StepId capture);
 
   const ParticleCloud& cloud() const;
   // Mean x, mean y, circular mean θ (§4.2).

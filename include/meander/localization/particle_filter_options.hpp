@@ -22,6 +22,12 @@ struct ParticleFilterOptions {
   // method's own rate (HomingMethod::OutlierRate: min-warping 0.05, the noise model 0, whose
   // errors are von Mises by construction, so eq. 6 is its exact likelihood).
   double homing_outlier = -1.0;
+  // Range correction against the robot's own occupancy map (map_range_correction.hpp; not in the
+  // paper): σ of a beam end point's distance to the map's nearest obstacle, the share of readings
+  // the map does not explain, and the gate beyond which a reading at the mean sees something new.
+  double sigma_map = 0.05;  // [m]
+  double map_outlier = 0.2;
+  double map_gate = 0.25;   // [m]
   double range_max = 1.0;           // [m] sensor maximum range: expected reading of a beam that misses the wall (§5.2)
   // The caller (meander part) applies a range correction after every n-th prediction on the
   // first lane (§3.4: "approximately every 10th prediction step").
@@ -47,6 +53,9 @@ struct ParticleFilterOptions {
     v("sigma_range", sigma_range, 1e-4, 1.0, "range reading sigma [m] (§3.4: 0.01)");
     v("range_gate", range_gate, 0.0, 10.0, "a range reading further than this from the one expected at the mean pose is ignored [m] (0.05; 0: none, the paper's filter)");
     v("homing_outlier", homing_outlier, -1.0, 0.5, "share of homing results taken as outliers, uniform over their angles (-1: the homing method's, min-warping 0.05, noise model 0; 0: the paper's eq. 6)");
+    v("sigma_map", sigma_map, 1e-3, 1.0, "map range correction: sigma of a beam end point's distance to the map's nearest obstacle [m] (0.05)");
+    v("map_outlier", map_outlier, 1e-6, 0.99, "map range correction: share of readings the map does not explain (0.2)");
+    v("map_gate", map_gate, 0.0, 10.0, "map range correction: a reading ending farther than this from the map at the mean pose is skipped [m] (0.25)");
     v("range_max", range_max, 0.05, 100.0, "range sensor maximum range [m] (§5.2: about 1)");
     v("range_correction_interval", range_correction_interval, 1, 1000,
       "range correction after every n-th prediction on the first lane (§3.4: 10)");

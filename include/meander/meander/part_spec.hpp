@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "meander/core/sensor_data.hpp"
 #include "meander/topomap/map_node.hpp"
 
 namespace meander::meander {
@@ -55,6 +56,10 @@ struct PartSpec {
   // closer last lane keeps this from the obstacle beside it (whole-apartment runs). 0: the paper's
   // part, lane 0 where it starts, further lanes side_clearance from obstacles.
   double wall_clearance = 0.0;
+  // Whole-apartment runs: called with every map node's range scan, at its capture step and before
+  // its homing correction (the cleaner corrects against its own occupancy map there). Empty: none
+  // (the paper's part).
+  std::function<void(const RangeScan&)> before_node;
 };
 
 }  // namespace meander::meander

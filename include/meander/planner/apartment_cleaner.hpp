@@ -95,6 +95,14 @@ struct ApartmentCleanerOptions {
   bool contacts_in_candidates = true;
   // When no transit home can be planned, drive home along the estimated path backwards.
   bool trail_home = true;
+  // On transits, sweeps and the edge pass, the particle filter also corrects with the range
+  // readings against the robot's own occupancy map (localization/map_range_correction.hpp; not
+  // in the paper), every map_correction_spacing of travel, on a field rebuilt every
+  // map_field_refresh of travel and after every part.
+  bool map_correction = false;
+  bool map_correction_parts = false;  // the same at the parts' map nodes (PartSpec::before_node)
+  double map_correction_spacing = 0.2;  // [m]
+  double map_field_refresh = 2.0;       // [m]
   // Back at the dock by its estimate, the robot homes on the view it stored there (map node 0):
   // steps of dock_homing_step along the home vector, at most dock_homing_steps, when the
   // estimate is within dock_homing_radius of the dock.
@@ -202,6 +210,10 @@ struct ApartmentCleanerOptions {
     v("dock_homing_step", dock_homing_step, 0.01, 1.0, "step along the home vector when homing on the dock view [m] (0.1)");
     v("dock_homing_steps", dock_homing_steps, 0, 10000, "at most this many homing steps to the dock view (40)");
     v("dock_homing_radius", dock_homing_radius, 0.0, 100.0, "home on the dock view when the estimate is this near the dock [m] (1)");
+    v("map_correction", map_correction, "on the way (transits, sweeps, edge pass) the filter also corrects range readings against the robot's own occupancy map (off; not in the paper)");
+    v("map_correction_parts", map_correction_parts, "with map_correction, also at the map nodes of parts (off)");
+    v("map_correction_spacing", map_correction_spacing, 0.01, 10.0, "travel between corrections against the map [m] (0.2)");
+    v("map_field_refresh", map_field_refresh, 0.1, 1000.0, "travel after which the map's likelihood field is rebuilt [m] (2; and after every part)");
     v("trail_home", trail_home, "when no transit home can be planned, drive the estimated path back to the dock (on)");
     v("contacts_in_candidates", contacts_in_candidates, "bumper contacts are obstacles for the next part's candidates, not for transit (on)");
     v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (off: fewer collisions, less coverage)");
@@ -392,6 +404,8 @@ class ApartmentCleaner {
   // After a motion of the body: occupancy scans every scan_spacing, homing corrections against
   // the map nodes around the estimate every transit_correction_distance (transits, edge pass).
   void UpdateOnTheWay(double moved, double* since_scan, double* since_correction);
+  // The correction against the robot's own map (map_correction) with this scan, when due.
+  void CorrectAgainstMap(const RangeScan& scan);
   // Wedged: turns to each of eight headings and drives escape_distance until a drive does not
   // bump (bumped_ says whether one did).
   void Escape(const std::function<void(const CleanerStatus&)>& on_cycle);
@@ -445,6 +459,9 @@ class ApartmentCleaner {
   double transit_length_ = 0.0;
   bool returned_home_ = false;
   int transit_bumps_ = 0;
+  std::shared_ptr<const localization::LikelihoodField> field_;  // of the occupancy map (map_correction)
+  double since_field_ = 0.0, since_map_correction_ = 0.0;  // [m] travel on the way
+  size_t field_parts_ = 0;  // parts run when field_ was built
   double compass_disagreement_ = 0.0;  // [rad] running mean |measured - predicted compass| on the way
   EdgePassRecord edge_pass_;
   bool bumped_ = false;  // the last motion ended at the bumper
