@@ -6,12 +6,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "meander/core/angles.hpp"
 #include "meander/core/random.hpp"
 #include "meander/localization/homing_correction.hpp"
+#include "meander/localization/map_range_correction.hpp"
 #include "meander/localization/odometry_model.hpp"
 #include "meander/localization/particle_filter.hpp"
 #include "meander/localization/resampling.hpp"
@@ -120,6 +122,42 @@ void BM_CompassOnly1x100x100(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CompassOnly1x100x100)->Unit(benchmark::kMicrosecond);
+
+// The range correction against the robot's own map (map_range_correction.hpp): 100 particles, a
+// scan of 8 beams of which 5 hit the walls of a 3 m × 3 m room held in a 5 cm likelihood field.
+void BM_MapRangeLogWeights(benchmark::State& state) {
+  LikelihoodField f;
+  f.origin_x = f.origin_y = -1.6;
+  f.resolution = 0.05;
+  f.width = f.height = 64;
+  for (int r = 0; r < f.height; ++r)
+    for (int c = 0; c < f.width; ++c) {
+      const double x = f.origin_x + (c + 0.5) * f.resolution, y = f.origin_y + (r + 0.5) * f.resolution;
+      f.distance.push_back(float(std::min(std::abs(std::abs(x) - 1.5), std::abs(std::abs(y) - 1.5))));
+    }
+  Rng rng(5);
+  const Pose2 truth{0.7, 0.6, 0.3};
+  const ParticleCloud cur = Cloud(truth, 0.03, 100, rng);
+  RangeScan scan;
+  for (double deg : {0.0, 30.0, 60.0, 90.0, 180.0, -90.0, -60.0, -30.0}) {
+    const double a = truth.theta + DegToRad(deg);
+    double t = 1e9;
+    for (double wall : {1.5, -1.5}) {
+      if (std::abs(std::cos(a)) > 1e-9 && (wall - truth.x) / std::cos(a) > 0) t = std::min(t, (wall - truth.x) / std::cos(a));
+      if (std::abs(std::sin(a)) > 1e-9 && (wall - truth.y) / std::sin(a) > 0) t = std::min(t, (wall - truth.y) / std::sin(a));
+    }
+    scan.readings.push_back({DegToRad(deg), std::min(t, 1.0), t <= 1.0});
+  }
+  std::vector<double> lw(100);
+  int used = 0;
+  for (auto _ : state) {
+    std::fill(lw.begin(), lw.end(), 0.0);
+    used = AddMapRangeLogWeights(cur, scan, f, MapRangeParameters{}, lw);
+    benchmark::DoNotOptimize(lw.data());
+  }
+  state.counters["readings_used"] = used;
+}
+BENCHMARK(BM_MapRangeLogWeights)->Unit(benchmark::kMicrosecond);
 
 // One prediction step of the filter (draws 2M normals, moves M particles, stores the history).
 void BM_FilterPredict(benchmark::State& state) {

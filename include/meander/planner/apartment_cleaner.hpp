@@ -98,9 +98,13 @@ struct ApartmentCleanerOptions {
   // On transits, sweeps and the edge pass, the particle filter also corrects with the range
   // readings against the robot's own occupancy map (localization/map_range_correction.hpp; not
   // in the paper), every map_correction_spacing of travel, on a field rebuilt every
-  // map_field_refresh of travel and after every part.
+  // map_field_refresh of travel and after every part. Measured (docs/RESULTS.md, session 8):
+  // with min-warping over 10 seeds it raises coverage (apartment_a 88.5 % against 82.0 %, family
+  // 82.2 % against 78.4 %), but with the noise model it costs apartment_a 15 points (74.2 %
+  // against 89.6 %; seed 3 ends its edge pass wedged with the estimate 1.7 rad off). Off until
+  // that is understood; off gives the session-7 runs byte for byte.
   bool map_correction = false;
-  bool map_correction_parts = false;  // the same at the parts' map nodes (PartSpec::before_node)
+  bool map_correction_parts = false;  // the same at the parts' map nodes (PartSpec::before_node; measured no better)
   double map_correction_spacing = 0.2;  // [m]
   double map_field_refresh = 2.0;       // [m]
   // Back at the dock by its estimate, the robot homes on the view it stored there (map node 0):
@@ -164,6 +168,8 @@ struct ApartmentCleanerOptions {
   // 0.5 rad): the estimate is lost in the robot's own map, and a pass that cannot see its start
   // again only drives it further. Measured along walls, studio: a mean of about 0.1 (noise model)
   // and 0.15 (min-warping) while the estimate holds.
+  // (With map_correction on, 0.3 ended passes as lost whose estimate was within 0.05 m of the
+  // truth; the session-8 runs with it used 0.4.)
   double edge_lost_disagreement = 0.3;
   // [m] with the edge pass on, floor this near an obstacle of the belief map is no part's gain
   // (EdgePassBand): the pass's port reaches 0.02-0.32 m from the wall it follows, so a part
