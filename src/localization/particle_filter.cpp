@@ -88,6 +88,8 @@ struct ParticleFilter::Impl {
     p.sigma = options.sigma_map;
     p.outlier = options.map_outlier;
     p.gate = options.map_gate;
+    p.ray_cast = options.map_ray_cast;
+    p.range_max = options.range_max;
     return p;
   }
 

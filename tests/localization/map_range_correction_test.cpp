@@ -36,6 +36,20 @@ LikelihoodField CornerField() {
   return f;
 }
 
+// The same with the wall cells marked occupied (distance 0), as the robot's map holds them: the
+// first cell beyond each wall line (the beams' hits fall there). For ray casting.
+LikelihoodField CornerFieldWithWallCells() {
+  LikelihoodField f = CornerField();
+  for (int r = 0; r < f.height; ++r)
+    for (int c = 0; c < f.width; ++c) {
+      const double x = f.origin_x + (c + 0.5) * f.resolution, y = f.origin_y + (r + 0.5) * f.resolution;
+      const bool wall_x = x > kWallX && x < kWallX + f.resolution && y < kWallY + f.resolution;
+      const bool wall_y = y > kWallY && y < kWallY + f.resolution && x < kWallX + f.resolution;
+      if (wall_x || wall_y) f.distance[size_t(r) * size_t(f.width) + size_t(c)] = 0.0f;
+    }
+  return f;
+}
+
 // The true reading of a beam from a pose inside the corner (max range 1 m).
 RangeReading Reading(const Pose2& p, double bearing) {
   const double a = p.theta + bearing;
@@ -77,22 +91,37 @@ TEST(LikelihoodField, InterpolatesBetweenCellCentres) {
   EXPECT_DOUBLE_EQ(f.DistanceAt({5.0, 0.0}, 0.3), 0.3);
 }
 
-TEST(MapRangeCorrection, PullsATurnedCloudBackOntoTheMapsWalls) {
+TEST(MapRangeCorrection, RayCastMeetsTheFirstMappedWall) {
+  const LikelihoodField f = CornerFieldWithWallCells();
+  // Within the half-cell step of the wall lines.
+  EXPECT_NEAR(RayCastRange(f, {0.0, 0.0, 0.0}, 0.0, 1.0), kWallX, 0.5 * f.resolution);
+  EXPECT_NEAR(RayCastRange(f, {0.0, 0.0, 0.0}, kPi / 2, 1.0), kWallY, 0.5 * f.resolution);
+  EXPECT_EQ(RayCastRange(f, {0.0, 0.0, 0.0}, kPi, 1.0), 1.0);  // no mapped wall behind
+}
+
+class MapRangeModel : public ::testing::TestWithParam<bool> {};
+
+TEST_P(MapRangeModel, PullsATurnedCloudBackOntoTheMapsWalls) {
   // The estimate has turned 0.25 rad away (as at the onset of session 7's collapse); the truth
   // sees the corner where the map has it. One scan moves a beam's end point only a few cm along
   // or off a wall, so it takes a few corrections (one every 0.2 m on the way).
   const Pose2 truth{0.0, 0.0, 0.0};
   const ParticleCloud start = Cloud({0.0, 0.0, 0.25}, 0.03, 0.15, 400, 3);
   ParticleCloud cur = start;
+  MapRangeParameters params;
+  params.ray_cast = GetParam();
+  const LikelihoodField field = GetParam() ? CornerFieldWithWallCells() : CornerField();
   for (int k = 0; k < 5; ++k) {
     std::vector<double> lw(400, 0.0);
-    EXPECT_GE(AddMapRangeLogWeights(cur, ScanAt(truth), CornerField(), MapRangeParameters{}, lw), 3);
+    EXPECT_GE(AddMapRangeLogWeights(cur, ScanAt(truth), field, params, lw), 3);
     cur = LowVarianceResample(cur, NormalizeLogWeights(lw), 0.5);
   }
   EXPECT_LT(std::abs(cur.Estimate().theta - truth.theta), 0.06) << cur.Estimate().theta;
   EXPECT_LT(HeadingSpread(cur), 0.5 * HeadingSpread(start));
   EXPECT_LT((cur.Estimate().position() - truth.position()).norm(), 0.03);
 }
+
+INSTANTIATE_TEST_SUITE_P(FieldAndRayCast, MapRangeModel, ::testing::Values(false, true));
 
 TEST(MapRangeCorrection, SkipsReadingsOfSomethingTheMapDoesNotHold) {
   // An empty map far from the corner: no reading ends near an obstacle it holds, nothing changes.

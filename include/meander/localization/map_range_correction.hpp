@@ -47,6 +47,12 @@ struct MapRangeParameters {
   double sigma = 0.05;    // [m] end point to the map's nearest obstacle (a 5 cm map, its own drift)
   double outlier = 0.2;   // ε: share of readings the map does not explain (new obstacles, legs)
   double gate = 0.25;     // [m] end points at the mean farther than this from the map: skipped
+  // Beam model instead of the likelihood field: the expected reading is ray cast through the
+  // map's occupied cells from each particle (a field matches a beam end to the nearest mapped wall
+  // on whichever side of it the particle is); the gate then applies to |reading − expected| at
+  // the mean, and a beam that meets no mapped obstacle at the mean is skipped.
+  bool ray_cast = false;
+  double range_max = 1.0;  // [m] ray casting stops here
 };
 
 // The end point of a hit reading at a pose (beams start at the robot centre).
@@ -54,6 +60,10 @@ inline Eigen::Vector2d BeamEnd(const Pose2& pose, const RangeReading& r) {
   const double a = pose.theta + r.bearing;
   return pose.position() + r.range * Eigen::Vector2d(std::cos(a), std::sin(a));
 }
+
+// The range at which a beam from `pose` at `bearing` meets the first occupied cell of the field
+// (distance 0), stepping half a cell; range_max when it meets none.
+double RayCastRange(const LikelihoodField& field, const Pose2& pose, double bearing, double range_max);
 
 // Adds the readings' log-likelihoods to log_weights (one entry per particle). Returns the number
 // of readings used (0: nothing changed).

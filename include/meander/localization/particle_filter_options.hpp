@@ -28,6 +28,7 @@ struct ParticleFilterOptions {
   double sigma_map = 0.05;  // [m]
   double map_outlier = 0.2;
   double map_gate = 0.25;   // [m]
+  bool map_ray_cast = false;  // the beam model (ray cast through the map) instead of the likelihood field
   double range_max = 1.0;           // [m] sensor maximum range: expected reading of a beam that misses the wall (§5.2)
   // The caller (meander part) applies a range correction after every n-th prediction on the
   // first lane (§3.4: "approximately every 10th prediction step").
@@ -56,6 +57,7 @@ struct ParticleFilterOptions {
     v("sigma_map", sigma_map, 1e-3, 1.0, "map range correction: sigma of a beam end point's distance to the map's nearest obstacle [m] (0.05)");
     v("map_outlier", map_outlier, 1e-6, 0.99, "map range correction: share of readings the map does not explain (0.2)");
     v("map_gate", map_gate, 0.0, 10.0, "map range correction: a reading ending farther than this from the map at the mean pose is skipped [m] (0.25)");
+    v("map_ray_cast", map_ray_cast, "map range correction: ray cast the expected reading through the map instead of the likelihood field (off)");
     v("range_max", range_max, 0.05, 100.0, "range sensor maximum range [m] (§5.2: about 1)");
     v("range_correction_interval", range_correction_interval, 1, 1000,
       "range correction after every n-th prediction on the first lane (§3.4: 10)");
