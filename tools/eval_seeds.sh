@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Compare a setting over plans and seeds: runs `meander clean` for every plan × seed, two runs at a
+# time (one per core), skips runs whose metrics.json exists, and prints per plan the coverage mean
+# with the per-seed values, repeated coverage, runs back within 0.3 m of the dock, collisions,
+# parts, path, transit share and time.
+#
+#   tools/eval_seeds.sh OUT HOMING LOCALIZATION "PLANS" "SEEDS" [extra meander clean flags...]
+#   e.g. tools/eval_seeds.sh runs/eval/map minwarp filter "studio apartment_a" "1 2 3 4 5 6 7 8 9 10" \
+#          --set cleaner.map_correction=true
+#
+# PLANS are names under floorplans/ (without .yaml). MEANDER (env) is the binary (default
+# build/meander). Five seeds were not enough in session 8: apartment_a gave 90.3 % on seeds 1-5 and
+# 73.8 % on seeds 6-10 with the same settings.
+set -euo pipefail
+if [ $# -lt 5 ]; then sed -n 2,13p "$0" >&2; exit 2; fi
+OUT=$1 HOM=$2 LOC=$3 PLANS=$4 SEEDS=$5
+shift 5
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+BIN=${MEANDER:-$ROOT/build/meander}
+[ -x "$BIN" ] || { echo "eval_seeds.sh: no meander binary at $BIN (build first, or set MEANDER)" >&2; exit 2; }
+mkdir -p "$OUT"
+jobs=()
+for p in $PLANS; do
+  [ -f "$ROOT/floorplans/$p.yaml" ] || { echo "eval_seeds.sh: no plan floorplans/$p.yaml" >&2; exit 2; }
+  for s in $SEEDS; do [ -f "$OUT/$p-$s/metrics.json" ] || jobs+=("$p $s"); done
+done
+EXTRA=""
+[ $# -eq 0 ] || EXTRA=$(printf '%q ' "$@")
+if [ ${#jobs[@]} -gt 0 ]; then
+  printf '%s\n' "${jobs[@]}" | xargs -P2 -L1 bash -c \
+    'p=$0; s=$1; "'"$BIN"'" clean "'"$ROOT"'/floorplans/$p.yaml" --homing "'"$HOM"'" --localization "'"$LOC"'" --seed "$s" --out "'"$OUT"'/$p-$s" '"$EXTRA"' > "'"$OUT"'/$p-$s.log" 2>&1 || echo "failed: $p seed $s (see '"$OUT"'/$p-$s.log)" >&2'
+fi
+python3 - "$OUT" "$PLANS" "$SEEDS" <<'PY'
+import json, os, sys
+out, plans, seeds = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
+for p in plans:
+    ms = [json.load(open(f)) for s in seeds if os.path.exists(f := f"{out}/{p}-{s}/metrics.json")]
+    if not ms:
+        print(f"{p}: no finished run"); continue
+    n = len(ms)
+    mean = lambda k, f=1.0: sum(m[k] for m in ms) / n * f
+    print(f"{p:18s} coverage {mean('coverage', 100):5.1f} % [{' '.join('%.1f' % (m['coverage'] * 100) for m in ms)}]"
+          f" repeated {mean('repeated', 100):5.1f} % dock {sum(m['dock_error_m'] < 0.3 for m in ms)}/{n}"
+          f" collisions {mean('collisions'):.0f} parts {mean('parts'):.0f} path {mean('path_length_m'):.0f} m"
+          f" transit {mean('transit_share', 100):.1f} % sim {mean('sim_time_s', 1 / 60):.0f} min wall {mean('wall_time_s'):.0f} s")
+PY
