@@ -18,7 +18,16 @@ std::filesystem::path TempDir() {
   return dir;
 }
 
-TEST(ImageIo, PanoramaRoundTripKeepsConventions) {
+// Each test of this file writes into TempDir(); the folder goes when the test ends.
+class ImageIo : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(TempDir(), ec);
+  }
+};
+
+TEST_F(ImageIo, PanoramaRoundTripKeepsConventions) {
   Panorama p(360, 30);
   for (int r = 0; r < 30; ++r)
     for (int c = 0; c < 360; ++c) p.at(r, c) = float((r * 7 + c) % 256);
@@ -31,12 +40,12 @@ TEST(ImageIo, PanoramaRoundTripKeepsConventions) {
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp." + std::to_string(::getpid())));
 }
 
-TEST(ImageIo, SamePixelsSameBytes) {
+TEST_F(ImageIo, SamePixelsSameBytes) {
   GrayImage g{4, 3, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}};
   EXPECT_EQ(EncodePng(g), EncodePng(g));
 }
 
-TEST(ImageIo, NotAnImageIsAnInputError) {
+TEST_F(ImageIo, NotAnImageIsAnInputError) {
   const auto path = (TempDir() / "not_an_image.png").string();
   std::ofstream(path) << "hello";
   EXPECT_THROW(ReadGrayImage(path), InputError);
