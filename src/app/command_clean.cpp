@@ -188,6 +188,14 @@ void RegisterCleanCommand(CLI::App& app) {
     occupancy::WriteRosOccupancyMap(r.belief_grid, dir + "occupancy.yaml");
     io::WriteFileAtomic(dir + "occupancy.bt", r.occupancy_bt);
     io::WriteFileAtomic(dir + "topomap.json", r.topomap_json);
+    const eval::LocalizationSummary loc = eval::SummarizeLocalization(r.localization);
+    if (!r.localization.empty()) {
+      eval::DrawLocalizationError(r.localization, plan.name + ": the robot's estimate against the truth, seed " +
+                                                      std::to_string(flags->seed) + " (" + clean->homing + ", " +
+                                                      clean->localization + ")")
+          .SavePng(dir + "localization.png");
+      io::WriteFileAtomic(dir + "localization.csv", eval::LocalizationCsv(r.localization));
+    }
 
     double decision_sum = 0.0, decision_max = 0.0, ompl_sum = 0.0;
     int failed_plans = 0;
@@ -225,6 +233,13 @@ void RegisterCleanCommand(CLI::App& app) {
         {"dock_error_m", r.dock_error_m},
         {"final_position_error_m", r.final_position_error_m},
         {"final_heading_error_rad", r.final_heading_error_rad},
+        {"localization",
+         {{"mean_position_error_m", loc.mean_position_error_m},
+          {"max_position_error_m", loc.max_position_error_m},
+          {"max_abs_heading_error_rad", loc.max_abs_heading_error_rad},
+          {"lost_share", loc.lost_share},
+          {"lost_threshold_m", eval::kLostPositionError},
+          {"first_lost_time_s", loc.first_lost_time_s}}},
         {"wheel_scale", r.wheel_scale},
         {"returned_home", r.returned_home},
         {"edge_pass_m", r.edge_pass.length_m},
@@ -273,8 +288,13 @@ void RegisterCleanCommand(CLI::App& app) {
         << " bumps, ended: " << r.edge_pass.end << "\n";
     sum << (r.returned_home ? "returned to the dock by its own estimate" : "did NOT manage to return to the dock")
         << "; truly " << Fixed(r.dock_error_m, 3) << " m from it; " << r.collisions << " collisions\n";
-  sum << "final estimate: " << Fixed(r.final_position_error_m, 3) << " m and " << Fixed(r.final_heading_error_rad, 3)
-      << " rad off the true pose\n";
+    sum << "final estimate: " << Fixed(r.final_position_error_m, 3) << " m and " << Fixed(r.final_heading_error_rad, 3)
+        << " rad off the true pose\n";
+    sum << "estimate during the run: mean " << Fixed(loc.mean_position_error_m, 3) << " m, max "
+        << Fixed(loc.max_position_error_m, 2) << " m off; more than " << Fixed(eval::kLostPositionError, 1) << " m off "
+        << Fixed(100 * loc.lost_share, 1) << " % of the time";
+    if (loc.first_lost_time_s >= 0.0) sum << ", first at " << Fixed(loc.first_lost_time_s / 60.0, 1) << " min";
+    sum << " (localization.png)\n";
     io::WriteFileAtomic(dir + "summary.txt", sum.str());
     std::fputs(sum.str().c_str(), stdout);
   });

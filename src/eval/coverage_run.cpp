@@ -52,6 +52,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   int cycles = 0;
   int frames = 0;
   double next_frame = 0.0;
+  double next_sample = 0.0;
   auto record = [&](const planner::CleanerStatus& s) {
     const auto& path = robot.true_path();
     const int mode_part = s.mode == planner::CleanerMode::kPart    ? s.part
@@ -69,6 +70,12 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
       }
       r.true_path.back().poses.push_back(path[seen]);
       r.true_cleaned->AddPose(path[seen]);
+    }
+    if (s.time >= next_sample) {
+      const Pose2 est = filter.Estimate(), truth = robot.true_pose();
+      r.localization.push_back(
+          {s.time, est.DistanceTo(truth), AngleDiff(est.theta, truth.theta), mode_part});
+      next_sample += kLocalizationSampleInterval;
     }
     if (on_frame && (s.time >= next_frame || s.mode == planner::CleanerMode::kDone)) {
       RunFrame f;

@@ -47,6 +47,11 @@ TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
 
   EXPECT_GT(double(right_cleaned) / double(right), 0.5) << "coverage " << r.truth.coverage;
   EXPECT_LE(r.truth.coverage, 1.0);
+  // Perfect odometry: the estimate is the truth all along, sampled once a second.
+  const LocalizationSummary loc = SummarizeLocalization(r.localization);
+  EXPECT_NEAR(double(r.localization.size()), r.sim_time_s / kLocalizationSampleInterval, 2.0);
+  EXPECT_LT(loc.max_position_error_m, 1e-3);  // float rounding of the particles only
+  EXPECT_EQ(loc.lost_share, 0.0);
   EXPECT_GE(r.parts.size(), 2u);
   EXPECT_TRUE(r.returned_home);
   EXPECT_LT(r.dock_error_m, 0.3);

@@ -13,6 +13,7 @@
 
 #include "meander/eval/coverage.hpp"
 #include "meander/eval/coverage_drawing.hpp"
+#include "meander/eval/localization_trace.hpp"
 #include "meander/eval/motion_breakdown.hpp"
 #include "meander/eval/part_experiment.hpp"
 #include "meander/occupancy/grid_2d.hpp"
@@ -35,6 +36,9 @@ struct CleaningRunConfig {
   Pose2 dock;                               // true start = the robot's known start (§3.1)
 };
 
+// [s] simulated time between the samples of CleaningRunResult::localization.
+constexpr double kLocalizationSampleInterval = 1.0;
+
 struct CleaningRunResult {
   uint64_t seed = 0;
   CleanableFloor floor;
@@ -44,6 +48,7 @@ struct CleaningRunResult {
   std::unique_ptr<occupancy::PortCoverage> belief_cleaned;
   std::vector<PathStretch> true_path;       // by mode: part k or transit (-1)
   std::vector<Pose2> estimated_path;
+  std::vector<LocalizationSample> localization;  // estimate vs truth every kLocalizationSampleInterval
   occupancy::OccupancyGrid2D belief_grid;   // the robot's own 2-D occupancy at the end
   std::string occupancy_bt;                 // the octree, OctoMap binary
   std::vector<planner::PartRecord> parts;

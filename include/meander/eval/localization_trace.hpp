@@ -1,0 +1,44 @@
+#pragma once
+// How far the robot's estimate was from the truth during a cleaning run, over simulated time
+// (world side: it reads the true pose). Coverage and the final error say THAT a run went wrong;
+// the trace says WHEN and in which motion: a collapse of the particle filter shows as a step.
+//
+//   localization.png  two panels against simulated time: position error [m], heading error [rad],
+//                     the background shaded by what the robot was doing (part, transit, sweep, edge)
+//   localization.csv  time_s, position_error_m, heading_error_rad, motion, part
+
+#include <string>
+#include <vector>
+
+#include "meander/io/canvas.hpp"
+
+namespace meander::eval {
+
+// An estimate further than this from the truth is "lost" [m]: the lane distance, beyond which a
+// part's next lane cannot be placed beside the previous one and a transit aims at the wrong door.
+constexpr double kLostPositionError = 0.3;
+
+struct LocalizationSample {
+  double time_s = 0.0;
+  double position_error_m = 0.0;
+  double heading_error_rad = 0.0;  // estimate − truth, wrapped to (−π, π]
+  int stretch = 0;                 // the motion: part id >= 0, or kTransitStretch, kSweepStretch, kEdgeStretch
+};
+
+struct LocalizationSummary {
+  double mean_position_error_m = 0.0;
+  double max_position_error_m = 0.0;
+  double max_abs_heading_error_rad = 0.0;
+  double lost_share = 0.0;         // share of the samples with position error > kLostPositionError
+  double first_lost_time_s = -1.0; // time of the first such sample, −1 when none
+};
+
+// Samples are taken at a fixed interval, so shares of samples are shares of time.
+LocalizationSummary SummarizeLocalization(const std::vector<LocalizationSample>& trace);
+
+std::string LocalizationCsv(const std::vector<LocalizationSample>& trace);
+
+// Throws std::invalid_argument on an empty trace.
+io::Canvas DrawLocalizationError(const std::vector<LocalizationSample>& trace, const std::string& title);
+
+}  // namespace meander::eval
