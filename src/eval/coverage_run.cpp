@@ -74,7 +74,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
     if (s.time >= next_sample) {
       const Pose2 est = filter.Estimate(), truth = robot.true_pose();
       r.localization.push_back(
-          {s.time, est.DistanceTo(truth), AngleDiff(est.theta, truth.theta), mode_part});
+          {s.time, est.DistanceTo(truth), AngleDiff(est.theta, truth.theta), mode_part, truth, est});
       next_sample += kLocalizationSampleInterval;
     }
     if (on_frame && (s.time >= next_frame || s.mode == planner::CleanerMode::kDone)) {

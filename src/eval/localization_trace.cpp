@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -47,13 +48,13 @@ double RoundUp(double v) {
 // One panel: y(t) over the motion bands, a dashed reference line at `reference` (if > 0).
 void DrawPanel(io::Canvas& canvas, int left, int top, int width, int height, const std::string& title,
                const std::vector<LocalizationSample>& trace, double (*value)(const LocalizationSample&),
-               double y_floor, double reference) {
+               double y_floor, double y_ceiling, double reference) {
   const int H = canvas.height();
   auto P = [&](double col, double row) { return Eigen::Vector2d(col, H - row); };  // y up
   const double t_end = std::max(trace.back().time_s, 1.0) / 60.0;
   double y_max = y_floor;
   for (const auto& s : trace) y_max = std::max(y_max, value(s));
-  const double y_top = RoundUp(1.05 * y_max);  // the curve's peak below the frame
+  const double y_top = std::min(RoundUp(1.05 * y_max), y_ceiling);  // the curve's peak below the frame
   auto X = [&](double t_s) { return left + t_s / 60.0 / t_end * width; };
   auto Y = [&](double y) { return top + height - std::min(y, y_top) / y_top * height; };
   for (size_t i = 0; i < trace.size();) {
@@ -109,11 +110,14 @@ LocalizationSummary SummarizeLocalization(const std::vector<LocalizationSample>&
 
 std::string LocalizationCsv(const std::vector<LocalizationSample>& trace) {
   std::ostringstream os;
-  os << "time_s,position_error_m,heading_error_rad,motion,part\n";
-  for (const LocalizationSample& s : trace)
+  os << "time_s,position_error_m,heading_error_rad,motion,part,true_x,true_y,true_theta,est_x,est_y,est_theta\n";
+  for (const LocalizationSample& s : trace) {
     os << Number(s.time_s, "%.1f") << ',' << Number(s.position_error_m, "%.4f") << ','
-       << Number(s.heading_error_rad, "%.4f") << ',' << MotionName(s.stretch) << ',' << (s.stretch >= 0 ? s.stretch : -1)
-       << '\n';
+       << Number(s.heading_error_rad, "%.4f") << ',' << MotionName(s.stretch) << ',' << (s.stretch >= 0 ? s.stretch : -1);
+    for (const Pose2* p : {&s.truth, &s.estimate})
+      os << ',' << Number(p->x, "%.4f") << ',' << Number(p->y, "%.4f") << ',' << Number(p->theta, "%.4f");
+    os << '\n';
+  }
   return os.str();
 }
 
@@ -125,9 +129,11 @@ io::Canvas DrawLocalizationError(const std::vector<LocalizationSample>& trace, c
   DrawPanel(canvas, left, 64, panel_w, panel_h,
             "position error |estimate - truth| [m]; dashed: " + Number(kLostPositionError, "%.1f") +
                 " m, the lane distance",
-            trace, [](const LocalizationSample& s) { return s.position_error_m; }, 0.5, kLostPositionError);
+            trace, [](const LocalizationSample& s) { return s.position_error_m; }, 0.5,
+            std::numeric_limits<double>::infinity(), kLostPositionError);
   DrawPanel(canvas, left, 64 + panel_h + 62, panel_w, panel_h, "heading error |estimate - truth| [rad]", trace,
-            [](const LocalizationSample& s) { return std::abs(s.heading_error_rad); }, 0.2, 0.0);
+            [](const LocalizationSample& s) { return std::abs(s.heading_error_rad); }, 0.2,
+            3.2, 0.0);  // |error| <= pi
   // Legend of the motion bands, and the time axis.
   const int row = height - 16;
   int col = left;

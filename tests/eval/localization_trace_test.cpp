@@ -14,7 +14,8 @@ namespace {
 std::vector<LocalizationSample> CollapseAtHundredSeconds() {
   std::vector<LocalizationSample> trace;
   for (int t = 0; t < 200; ++t)
-    trace.push_back({double(t), t < 100 ? 0.05 : 1.0, t < 100 ? -0.02 : 0.4, t < 100 ? 0 : kTransitStretch});
+    trace.push_back({double(t), t < 100 ? 0.05 : 1.0, t < 100 ? -0.02 : 0.4, t < 100 ? 0 : kTransitStretch,
+                     Pose2(0.01 * t, 0.0, 0.0), Pose2(0.01 * t, t < 100 ? 0.05 : 1.0, t < 100 ? -0.02 : 0.4)});
   return trace;
 }
 
@@ -25,7 +26,7 @@ TEST(LocalizationTrace, SummaryFindsWhenTheEstimateWasLost) {
   EXPECT_DOUBLE_EQ(s.max_abs_heading_error_rad, 0.4);
   EXPECT_DOUBLE_EQ(s.lost_share, 0.5);
   EXPECT_DOUBLE_EQ(s.first_lost_time_s, 100.0);
-  const LocalizationSummary none = SummarizeLocalization({{0.0, 0.1, 0.0, 0}, {1.0, 0.3, 0.0, 0}});
+  const LocalizationSummary none = SummarizeLocalization({{0.0, 0.1, 0.0, 0, {}, {}}, {1.0, 0.3, 0.0, 0, {}, {}}});
   EXPECT_DOUBLE_EQ(none.lost_share, 0.0);  // 0.3 m is the threshold, not beyond it
   EXPECT_DOUBLE_EQ(none.first_lost_time_s, -1.0);
 }
@@ -34,14 +35,14 @@ TEST(LocalizationTrace, CsvHasAHeaderAndARowPerSample) {
   std::istringstream csv(LocalizationCsv(CollapseAtHundredSeconds()));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "time_s,position_error_m,heading_error_rad,motion,part");
+  EXPECT_EQ(line, "time_s,position_error_m,heading_error_rad,motion,part,true_x,true_y,true_theta,est_x,est_y,est_theta");
   std::getline(csv, line);
-  EXPECT_EQ(line, "0.0,0.0500,-0.0200,part,0");
+  EXPECT_EQ(line, "0.0,0.0500,-0.0200,part,0,0.0000,0.0000,0.0000,0.0000,0.0500,-0.0200");
   int rows = 1;
   std::string last;
   while (std::getline(csv, line)) ++rows, last = line;
   EXPECT_EQ(rows, 200);
-  EXPECT_EQ(last, "199.0,1.0000,0.4000,transit,-1");
+  EXPECT_EQ(last, "199.0,1.0000,0.4000,transit,-1,1.9900,0.0000,0.0000,1.9900,1.0000,0.4000");
 }
 
 // The topmost dark pixel of the error curve in a picture column, in the upper panel.

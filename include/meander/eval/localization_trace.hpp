@@ -5,11 +5,12 @@
 //
 //   localization.png  two panels against simulated time: position error [m], heading error [rad],
 //                     the background shaded by what the robot was doing (part, transit, sweep, edge)
-//   localization.csv  time_s, position_error_m, heading_error_rad, motion, part
+//   localization.csv  time_s, position_error_m, heading_error_rad, motion, part, and both poses
 
 #include <string>
 #include <vector>
 
+#include "meander/core/pose2.hpp"
 #include "meander/io/canvas.hpp"
 
 namespace meander::eval {
@@ -23,6 +24,7 @@ struct LocalizationSample {
   double position_error_m = 0.0;
   double heading_error_rad = 0.0;  // estimate − truth, wrapped to (−π, π]
   int stretch = 0;                 // the motion: part id >= 0, or kTransitStretch, kSweepStretch, kEdgeStretch
+  Pose2 truth, estimate;
 };
 
 struct LocalizationSummary {
