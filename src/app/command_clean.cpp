@@ -233,7 +233,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"dock_error_m", r.dock_error_m},
         {"final_position_error_m", r.final_position_error_m},
         {"final_heading_error_rad", r.final_heading_error_rad},
-        {"localization",
+        {"localization_error",
          {{"mean_position_error_m", loc.mean_position_error_m},
           {"max_position_error_m", loc.max_position_error_m},
           {"max_abs_heading_error_rad", loc.max_abs_heading_error_rad},
