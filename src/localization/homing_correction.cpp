@@ -2,6 +2,7 @@
 
 #include "meander/core/angles.hpp"
 #include "meander/localization/internal/fast_exp.hpp"
+#include "meander/localization/internal/log_add_exp.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -153,9 +154,7 @@ void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landma
   const double log_uniform = std::log(outlier) - double(int(home) + int(compass)) * std::log(2.0 * kPi);
   const double log_inlier = std::log1p(-outlier);
   for (size_t i = 0; i < m; ++i) {
-    const double a_in = log_inlier + out[i] - log_nz;
-    const double hi = std::max(a_in, log_uniform), lo = std::min(a_in, log_uniform);
-    log_weights[i] += hi + std::log1p(std::exp(lo - hi));
+    log_weights[i] += internal::LogAddExp(log_inlier + out[i] - log_nz, log_uniform);
   }
 }
 

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "meander/localization/internal/log_add_exp.hpp"
+
 namespace meander::localization {
 
 double RayCastRange(const LikelihoodField& field, const Pose2& pose, double bearing, double range_max) {
@@ -19,38 +21,50 @@ double RayCastRange(const LikelihoodField& field, const Pose2& pose, double bear
   return range_max;
 }
 
+namespace {
+
+// Beyond 4σ the Gaussian term is below the outlier floor anyway: a cap keeps the arithmetic finite.
+double FarDistance(const MapRangeParameters& parameters) { return 4.0 * parameters.sigma + parameters.gate; }
+
+}  // namespace
+
+bool MapReadingUsable(const LikelihoodField& field, const Pose2& mean, const RangeReading& r,
+                      const MapRangeParameters& parameters) {
+  if (!r.hit || !std::isfinite(r.range)) return false;
+  if (parameters.ray_cast) {
+    const double expected = RayCastRange(field, mean, r.bearing, parameters.range_max);
+    return expected < parameters.range_max && std::abs(expected - r.range) <= parameters.gate;
+  }
+  return field.DistanceAt(BeamEnd(mean, r), FarDistance(parameters)) <= parameters.gate;
+}
+
+int CountUsableMapReadings(const ParticleCloud& current, const RangeScan& scan, const LikelihoodField& field,
+                           const MapRangeParameters& parameters) {
+  if (field.width <= 0 || field.height <= 0) return 0;
+  const Pose2 mean = current.Estimate();
+  int used = 0;
+  for (const RangeReading& r : scan.readings) used += MapReadingUsable(field, mean, r, parameters);
+  return used;
+}
+
 int AddMapRangeLogWeights(const ParticleCloud& current, const RangeScan& scan, const LikelihoodField& field,
                           const MapRangeParameters& parameters, std::span<double> log_weights) {
   assert(log_weights.size() == static_cast<size_t>(current.size()));
   if (field.width <= 0 || field.height <= 0) return 0;
   const std::span<const Particle> ps = current.particles();
   const Pose2 mean = current.Estimate();
-  // Beyond 4σ the Gaussian term is below the outlier floor anyway: a cap keeps the arithmetic finite.
-  const double far = 4.0 * parameters.sigma + parameters.gate;
+  const double far = FarDistance(parameters);
   const double inv_var = 1.0 / (parameters.sigma * parameters.sigma);
   const double log_in = std::log1p(-parameters.outlier), log_out = std::log(parameters.outlier);
   int used = 0;
   for (const RangeReading& r : scan.readings) {
-    if (!r.hit || !std::isfinite(r.range)) continue;
-    if (parameters.ray_cast) {
-      const double expected = RayCastRange(field, mean, r.bearing, parameters.range_max);
-      if (expected >= parameters.range_max || std::abs(expected - r.range) > parameters.gate) continue;
-      ++used;
-      for (size_t i = 0; i < ps.size(); ++i) {
-        const double e = std::min(std::abs(r.range - RayCastRange(field, ps[i].pose(), r.bearing, parameters.range_max)), far);
-        const double a = log_in - 0.5 * e * e * inv_var;
-        const double hi = std::max(a, log_out), lo = std::min(a, log_out);
-        log_weights[i] += hi + std::log1p(std::exp(lo - hi));
-      }
-      continue;
-    }
-    if (field.DistanceAt(BeamEnd(mean, r), far) > parameters.gate) continue;
+    if (!MapReadingUsable(field, mean, r, parameters)) continue;
     ++used;
     for (size_t i = 0; i < ps.size(); ++i) {
-      const double d = field.DistanceAt(BeamEnd(ps[i].pose(), r), far);
-      const double a = log_in - 0.5 * d * d * inv_var;
-      const double hi = std::max(a, log_out), lo = std::min(a, log_out);
-      log_weights[i] += hi + std::log1p(std::exp(lo - hi));
+      const double e = parameters.ray_cast
+                           ? std::min(std::abs(r.range - RayCastRange(field, ps[i].pose(), r.bearing, parameters.range_max)), far)
+                           : field.DistanceAt(BeamEnd(ps[i].pose(), r), far);
+      log_weights[i] += internal::LogAddExp(log_in - 0.5 * e * e * inv_var, log_out);
     }
   }
   return used;

@@ -214,8 +214,7 @@ bool ParticleFilter::CorrectMapRange(const RangeScan& scan, std::shared_ptr<cons
   const StepRecord* rec = impl_->Find(capture);
   if (rec == nullptr)
     throw std::out_of_range("ParticleFilter::CorrectMapRange: capture step " + std::to_string(capture) + " not in history");
-  std::vector<double> probe(static_cast<size_t>(rec->corrected.size()), 0.0);
-  if (AddMapRangeLogWeights(rec->corrected, scan, *field, impl_->MapParameters(), probe) == 0) return false;
+  if (CountUsableMapReadings(rec->corrected, scan, *field, impl_->MapParameters()) == 0) return false;
   impl_->AddCorrection(Correction{MapRangeCorrection{scan, std::move(field)}, 0.0}, capture);
   return true;
 }

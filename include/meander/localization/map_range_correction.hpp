@@ -4,7 +4,8 @@
 // readings only against the wall a first lane follows (§3.4). In a whole apartment the visual
 // corrections alone let the estimate turn away from the map it built (docs/RESULTS.md, session 7:
 // a 90° turn in the hall after window-edge compasses); the walls the range sensors saw before
-// hold the heading and keep the belief's doors where they were.
+// pull the estimate back toward the map it built. They do not stop every collapse: in the family
+// apartment estimates still end metres off (docs/RESULTS.md, session 8).
 //
 // The field is built by the caller from the robot's map (never the plan): per cell, the distance to
 // the nearest occupied cell. A hit reading whose end point, at particle i, lies d from the nearest
@@ -65,8 +66,18 @@ inline Eigen::Vector2d BeamEnd(const Pose2& pose, const RangeReading& r) {
 // (distance 0), stepping half a cell; range_max when it meets none.
 double RayCastRange(const LikelihoodField& field, const Pose2& pose, double bearing, double range_max);
 
-// Adds the readings' log-likelihoods to log_weights (one entry per particle). Returns the number
-// of readings used (0: nothing changed).
+// Whether a reading takes part, judged at the cloud's mean pose: a hit that the map explains
+// within the gate (a field model: its end point near a mapped obstacle; ray casting: the beam
+// meets a mapped obstacle at about the range read).
+bool MapReadingUsable(const LikelihoodField& field, const Pose2& mean, const RangeReading& reading,
+                      const MapRangeParameters& parameters);
+
+// The number of readings of the scan that MapReadingUsable at the cloud's mean.
+int CountUsableMapReadings(const ParticleCloud& current, const RangeScan& scan, const LikelihoodField& field,
+                           const MapRangeParameters& parameters);
+
+// Adds the usable readings' log-likelihoods to log_weights (one entry per particle). Returns the
+// number of readings used (0: nothing changed).
 int AddMapRangeLogWeights(const ParticleCloud& current, const RangeScan& scan, const LikelihoodField& field,
                           const MapRangeParameters& parameters, std::span<double> log_weights);
 
