@@ -181,7 +181,7 @@ bool ApartmentCleaner::RunPart(const meander::PartSpec& spec, const std::functio
   meander::MeanderPartOptions part_options = config_.part;
   if (max_lanes > 0) part_options.max_lanes = std::min(part_options.max_lanes, max_lanes);
   meander::PartSpec with_hook = spec;
-  if (config_.cleaner.map_correction && config_.cleaner.map_correction_parts)
+  if (config_.cleaner.corrections && config_.cleaner.map_correction && config_.cleaner.map_correction_parts)
     with_hook.before_node = [this](const RangeScan& scan) {
       since_map_correction_ += config_.part.node_distance;
       CorrectAgainstMap(scan);
@@ -264,7 +264,7 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
     *since_scan = 0.0;
     const RangeScan scan = robot_.ReadRanges();
     // Against the map as it was before this scan: a scan matched against itself says nothing.
-    if (config_.cleaner.map_correction) CorrectAgainstMap(scan);
+    if (config_.cleaner.corrections && config_.cleaner.map_correction) CorrectAgainstMap(scan);
     occupancy_.InsertScan(filter_.Estimate(), scan);
   }
   if (config_.cleaner.corrections && *since_correction >= config_.cleaner.transit_correction_distance) {

@@ -144,22 +144,26 @@ TEST(MapRangeCorrection, SkipsReadingsOfSomethingTheMapDoesNotHold) {
 }
 
 TEST(ParticleFilter, CorrectMapRangeIsDelayCapableAndSkipsUselessScans) {
-  const RobotGeometry geometry{};
-  ParticleFilterOptions o;
-  ParticleFilter f(o, geometry, {0.0, 0.0, 0.0}, Rng(7));
-  f.SetCloud(Cloud({0.0, 0.0, 0.2}, 0.02, 0.12, o.num_particles, 11));
-  auto field = std::make_shared<const LikelihoodField>(CornerField());
-  RangeScan misses;
-  misses.readings.push_back({0.0, 1.0, false});
-  EXPECT_FALSE(f.CorrectMapRange(misses, field, f.step()));
-  EXPECT_FALSE(f.CorrectMapRange(ScanAt({0.0, 0.0, 0.0}), nullptr, f.step()));
-  const double before = std::abs(f.Estimate().theta);
-  for (int k = 0; k < 5; ++k) {
-    const StepId capture = f.step();
-    f.Predict(0.0, 0.0, 0.0);  // one (motionless) step later: the correction is replayed
-    ASSERT_TRUE(f.CorrectMapRange(ScanAt({0.0, 0.0, 0.0}), field, capture));
+  for (const bool ray_cast : {true, false}) {  // the default beam model, and the likelihood field
+    SCOPED_TRACE(ray_cast ? "ray cast" : "likelihood field");
+    const RobotGeometry geometry{};
+    ParticleFilterOptions o;
+    o.map_ray_cast = ray_cast;
+    ParticleFilter f(o, geometry, {0.0, 0.0, 0.0}, Rng(7));
+    f.SetCloud(Cloud({0.0, 0.0, 0.2}, 0.02, 0.12, o.num_particles, 11));
+    auto field = std::make_shared<const LikelihoodField>(CornerFieldWithWallCells());
+    RangeScan misses;
+    misses.readings.push_back({0.0, 1.0, false});
+    EXPECT_FALSE(f.CorrectMapRange(misses, field, f.step()));
+    EXPECT_FALSE(f.CorrectMapRange(ScanAt({0.0, 0.0, 0.0}), nullptr, f.step()));
+    const double before = std::abs(f.Estimate().theta);
+    for (int k = 0; k < 5; ++k) {
+      const StepId capture = f.step();
+      f.Predict(0.0, 0.0, 0.0);  // one (motionless) step later: the correction is replayed
+      ASSERT_TRUE(f.CorrectMapRange(ScanAt({0.0, 0.0, 0.0}), field, capture));
+    }
+    EXPECT_LT(std::abs(f.Estimate().theta), 0.5 * before);
   }
-  EXPECT_LT(std::abs(f.Estimate().theta), 0.5 * before);
 }
 
 }  // namespace

@@ -16,7 +16,10 @@ struct ParticleFilterOptions {
   // such reading against σ_R = 1 cm drags the cloud to whatever heading explains it (heading
   // errors up to 1.4 rad after one lane were seen). 0: no gate (the paper's filter; on its clean
   // wall the gate changes the §8 measures only in the fourth digit, docs/RESULTS.md session 4).
-  double range_gate = 0.05;
+  // 0.2, not 0.05: a first lane that drifts 5 cm from its wall (the dock part of the family
+  // apartment) lost every reading behind a 5 cm gate and kept drifting (20 runs: fitangdev 0.106
+  // rad, posdiff 0.114 m; with 0.2: 0.028 rad, 0.043 m, as without a gate; session 9).
+  double range_gate = 0.2;
   // ε of the homing likelihood's outlier mixture (AddHomingLogWeights): the share of homing
   // results taken to be unrelated to the pose. 0: the paper's eq. 6. Negative: the homing
   // method's own rate (HomingMethod::OutlierRate: min-warping 0.05, the noise model 0, whose
@@ -28,7 +31,7 @@ struct ParticleFilterOptions {
   double sigma_map = 0.05;  // [m]
   double map_outlier = 0.2;
   double map_gate = 0.25;   // [m]
-  bool map_ray_cast = false;  // the beam model (ray cast through the map) instead of the likelihood field
+  bool map_ray_cast = true;  // the beam model (ray cast through the map) instead of the likelihood field
   double range_max = 1.0;           // [m] sensor maximum range: expected reading of a beam that misses the wall (§5.2)
   // The caller (meander part) applies a range correction after every n-th prediction on the
   // first lane (§3.4: "approximately every 10th prediction step").
@@ -52,12 +55,12 @@ struct ParticleFilterOptions {
     v("sigma_home", sigma_home, 1e-3, 10.0, "home vector angle sigma [rad], kappa = 1/sigma^2 (§5.4: 0.1)");
     v("sigma_compass", sigma_compass, 1e-3, 10.0, "compass sigma [rad], kappa = 1/sigma^2 (§5.4: 0.1)");
     v("sigma_range", sigma_range, 1e-4, 1.0, "range reading sigma [m] (§3.4: 0.01)");
-    v("range_gate", range_gate, 0.0, 10.0, "a range reading further than this from the one expected at the mean pose is ignored [m] (0.05; 0: none, the paper's filter)");
+    v("range_gate", range_gate, 0.0, 10.0, "a range reading further than this from the one expected at the mean pose is ignored [m] (0.2; 0: none, the paper's filter)");
     v("homing_outlier", homing_outlier, -1.0, 0.5, "share of homing results taken as outliers, uniform over their angles (-1: the homing method's, min-warping 0.05, noise model 0; 0: the paper's eq. 6)");
     v("sigma_map", sigma_map, 1e-3, 1.0, "map range correction: sigma of a beam end point's distance to the map's nearest obstacle [m] (0.05)");
     v("map_outlier", map_outlier, 1e-6, 0.99, "map range correction: share of readings the map does not explain (0.2)");
     v("map_gate", map_gate, 0.0, 10.0, "map range correction: a reading ending farther than this from the map at the mean pose is skipped [m] (0.25)");
-    v("map_ray_cast", map_ray_cast, "map range correction: ray cast the expected reading through the map instead of the likelihood field (off)");
+    v("map_ray_cast", map_ray_cast, "map range correction: ray cast the expected reading through the map instead of the likelihood field (on)");
     v("range_max", range_max, 0.05, 100.0, "range sensor maximum range [m] (§5.2: about 1)");
     v("range_correction_interval", range_correction_interval, 1, 1000,
       "range correction after every n-th prediction on the first lane (§3.4: 10)");

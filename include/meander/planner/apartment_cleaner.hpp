@@ -98,12 +98,12 @@ struct ApartmentCleanerOptions {
   // On transits, sweeps and the edge pass, the particle filter also corrects with the range
   // readings against the robot's own occupancy map (localization/map_range_correction.hpp; not
   // in the paper), every map_correction_spacing of travel, on a field rebuilt every
-  // map_field_refresh of travel and after every part. Measured (docs/RESULTS.md, session 8):
-  // with min-warping over 10 seeds it raises coverage (apartment_a 88.5 % against 82.0 %, family
-  // 82.2 % against 78.4 %), but with the noise model it costs apartment_a 15 points (74.2 %
-  // against 89.6 %; seed 3 ends its edge pass wedged with the estimate 1.7 rad off). Off until
-  // that is understood; off gives the session-7 runs byte for byte.
-  bool map_correction = false;
+  // map_field_refresh of travel and after every part. Only with `corrections`. Measured with
+  // min-warping over 10 seeds (docs/RESULTS.md, sessions 8-9; ray cast beam model, the filter's
+  // default): studio 91.2 %, apartment_a 85.5 %, family 82.3 % against 82.0 / 78.4 % without.
+  // The likelihood-field model gave about the same with min-warping but cost apartment_a 15 points
+  // with the noise model; the ray cast does not.
+  bool map_correction = true;
   bool map_correction_parts = false;  // the same at the parts' map nodes (PartSpec::before_node; measured no better)
   double map_correction_spacing = 0.2;  // [m]
   double map_field_refresh = 2.0;       // [m]
@@ -168,9 +168,9 @@ struct ApartmentCleanerOptions {
   // 0.5 rad): the estimate is lost in the robot's own map, and a pass that cannot see its start
   // again only drives it further. Measured along walls, studio: a mean of about 0.1 (noise model)
   // and 0.15 (min-warping) while the estimate holds.
-  // (With map_correction on, 0.3 ended passes as lost whose estimate was within 0.05 m of the
-  // truth; the session-8 runs with it used 0.4.)
-  double edge_lost_disagreement = 0.3;
+  // 0.4: with map_correction on, 0.3 ended passes as lost whose estimate was within 0.05 m of the
+  // truth (session 8).
+  double edge_lost_disagreement = 0.4;
   // [m] with the edge pass on, floor this near an obstacle of the belief map is no part's gain
   // (EdgePassBand): the pass's port reaches 0.02-0.32 m from the wall it follows, so a part
   // chasing that band (two-lane parts along walls, each a transit) cleans it twice. 0: parts
@@ -216,7 +216,7 @@ struct ApartmentCleanerOptions {
     v("dock_homing_step", dock_homing_step, 0.01, 1.0, "step along the home vector when homing on the dock view [m] (0.1)");
     v("dock_homing_steps", dock_homing_steps, 0, 10000, "at most this many homing steps to the dock view (40)");
     v("dock_homing_radius", dock_homing_radius, 0.0, 100.0, "home on the dock view when the estimate is this near the dock [m] (1)");
-    v("map_correction", map_correction, "on the way (transits, sweeps, edge pass) the filter also corrects range readings against the robot's own occupancy map (off; not in the paper)");
+    v("map_correction", map_correction, "on the way (transits, sweeps, edge pass) the filter also corrects range readings against the robot's own occupancy map (on; not in the paper)");
     v("map_correction_parts", map_correction_parts, "with map_correction, also at the map nodes of parts (off)");
     v("map_correction_spacing", map_correction_spacing, 0.01, 10.0, "travel between corrections against the map [m] (0.2)");
     v("map_field_refresh", map_field_refresh, 0.1, 1000.0, "travel after which the map's likelihood field is rebuilt [m] (2; and after every part)");
@@ -247,7 +247,7 @@ struct ApartmentCleanerOptions {
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
     v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that end the edge pass as wedged (6)");
     v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0: counted, the default; 0.25 repeats less, misses more)");
-    v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.3)");
+    v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.4)");
     v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps end the pass [m] (0.3)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
