@@ -17,8 +17,8 @@ struct ParticleFilterOptions {
   // errors up to 1.4 rad after one lane were seen). 0: no gate (the paper's filter; on its clean
   // wall the gate changes the §8 measures only in the fourth digit, docs/RESULTS.md session 4).
   // 0.2, not 0.05: a first lane that drifts 5 cm from its wall (the dock part of the family
-  // apartment) lost every reading behind a 5 cm gate and kept drifting (20 runs: fitangdev 0.106
-  // rad, posdiff 0.114 m; with 0.2: 0.028 rad, 0.043 m, as without a gate; session 9).
+  // apartment) lost every reading behind a 5 cm gate and kept drifting (20 runs: fitangdev 0.085
+  // rad, posdiff 0.093 m; with 0.2: 0.028 rad, 0.043 m, as without a gate; session 9).
   double range_gate = 0.2;
   // ε of the homing likelihood's outlier mixture (AddHomingLogWeights): the share of homing
   // results taken to be unrelated to the pose. 0: the paper's eq. 6. Negative: the homing
