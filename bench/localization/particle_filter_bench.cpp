@@ -125,7 +125,10 @@ BENCHMARK(BM_CompassOnly1x100x100)->Unit(benchmark::kMicrosecond);
 
 // The range correction against the robot's own map (map_range_correction.hpp): 100 particles, a
 // scan of 8 beams of which 5 hit the walls of a 3 m × 3 m room held in a 5 cm likelihood field.
+// Argument 0: the likelihood-field model; 1: the ray-cast beam model (the default), on the same
+// field with the wall cells marked occupied (distance 0).
 void BM_MapRangeLogWeights(benchmark::State& state) {
+  const bool ray_cast = state.range(0) != 0;
   LikelihoodField f;
   f.origin_x = f.origin_y = -1.6;
   f.resolution = 0.05;
@@ -133,8 +136,11 @@ void BM_MapRangeLogWeights(benchmark::State& state) {
   for (int r = 0; r < f.height; ++r)
     for (int c = 0; c < f.width; ++c) {
       const double x = f.origin_x + (c + 0.5) * f.resolution, y = f.origin_y + (r + 0.5) * f.resolution;
-      f.distance.push_back(float(std::min(std::abs(std::abs(x) - 1.5), std::abs(std::abs(y) - 1.5))));
+      const double d = std::min(std::abs(std::abs(x) - 1.5), std::abs(std::abs(y) - 1.5));
+      f.distance.push_back(ray_cast && d <= 0.5 * f.resolution + 1e-9 ? 0.0f : float(d));
     }
+  MapRangeParameters parameters;
+  parameters.ray_cast = ray_cast;
   Rng rng(5);
   const Pose2 truth{0.7, 0.6, 0.3};
   const ParticleCloud cur = Cloud(truth, 0.03, 100, rng);
@@ -152,12 +158,12 @@ void BM_MapRangeLogWeights(benchmark::State& state) {
   int used = 0;
   for (auto _ : state) {
     std::fill(lw.begin(), lw.end(), 0.0);
-    used = AddMapRangeLogWeights(cur, scan, f, MapRangeParameters{}, lw);
+    used = AddMapRangeLogWeights(cur, scan, f, parameters, lw);
     benchmark::DoNotOptimize(lw.data());
   }
   state.counters["readings_used"] = used;
 }
-BENCHMARK(BM_MapRangeLogWeights)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MapRangeLogWeights)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // One prediction step of the filter (draws 2M normals, moves M particles, stores the history).
 void BM_FilterPredict(benchmark::State& state) {
