@@ -5,8 +5,8 @@
 # parts, path, transit share and time.
 #
 #   tools/eval_seeds.sh OUT HOMING LOCALIZATION "PLANS" "SEEDS" [extra meander clean flags...]
-#   e.g. tools/eval_seeds.sh runs/eval/map minwarp filter "studio apartment_a" "1 2 3 4 5 6 7 8 9 10" \
-#          --set cleaner.map_correction=true
+#   e.g. tools/eval_seeds.sh runs/eval/field minwarp filter "studio apartment_a" "1 2 3 4 5 6 7 8 9 10" \
+#          --set filter.map_ray_cast=false
 #
 # PLANS are names under floorplans/ (without .yaml). MEANDER (env) is the binary (default
 # build/meander). Five seeds were not enough in session 8: apartment_a gave 90.3 % on seeds 1-5 and

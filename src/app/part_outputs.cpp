@@ -198,14 +198,6 @@ std::string CloudSpreadCsv(const eval::PartRunResult& run) {
 
 namespace {
 
-// A round upper limit >= v (1, 2, 2.5, 5 times a power of ten).
-double RoundUp(double v) {
-  const double mag = std::pow(10.0, std::floor(std::log10(v > 0 ? v : 1.0)));
-  for (double f : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (f * mag >= v) return f * mag;
-  return 10.0 * mag;
-}
-
 // One linear panel of y(step) series; y range [ymin, ymax] rounded outward; lane changes grey.
 void DrawStepPanel(io::Canvas& canvas, int left, int top, int width, int height, const std::string& title,
                    const eval::PartRunResult& run, const std::vector<PlotSeries>& series, bool symmetric_floor) {
@@ -215,8 +207,8 @@ void DrawStepPanel(io::Canvas& canvas, int left, int top, int width, int height,
   for (const auto& s : series)
     for (double y : s.y)
       if (std::isfinite(y)) ymax = std::max(ymax, y), ymin = std::min(ymin, y);
-  const double ytop = RoundUp(ymax);
-  const double ybot = symmetric_floor && ymin < 0.0 ? -RoundUp(-ymin) : 0.0;
+  const double ytop = io::RoundAxisLimit(ymax);
+  const double ybot = symmetric_floor && ymin < 0.0 ? -io::RoundAxisLimit(-ymin) : 0.0;
   const double xmax = std::max(1.0, static_cast<double>(run.spread.back().step));
   auto X = [&](double x) { return left + x / xmax * width; };
   auto Y = [&](double y) { return top + height - (y - ybot) / (ytop - ybot) * height; };
@@ -224,13 +216,13 @@ void DrawStepPanel(io::Canvas& canvas, int left, int top, int width, int height,
   for (size_t i = 1; i < run.spread.size(); ++i)
     if (run.spread[i].lane != run.spread[i - 1].lane)
       canvas.Line(P(X(run.spread[i].step), top), P(X(run.spread[i].step), top + height), grey, 1);
-  const double ystep = RoundUp((ytop - ybot) / 5.0);
+  const double ystep = io::RoundAxisLimit((ytop - ybot) / 5.0);
   for (double y = std::ceil(ybot / ystep) * ystep; y <= ytop + 1e-9 * ystep; y += ystep) {
     canvas.Line(P(left - 4, Y(y)), P(left, Y(y)), black, 1);
     canvas.TextPx(left - 52, static_cast<int>(Y(y)) + 4, Fmt(y), black, 0.38, 1);
   }
   if (ybot < 0.0) canvas.Line(P(left, Y(0.0)), P(left + width, Y(0.0)), grey, 1);
-  const double xstep = RoundUp(xmax / 8.0);
+  const double xstep = io::RoundAxisLimit(xmax / 8.0);
   for (double x = 0.0; x <= xmax + 1e-9; x += xstep) {
     canvas.Line(P(X(x), top + height), P(X(x), top + height + 5), black, 1);
     canvas.TextPx(static_cast<int>(X(x)) - 14, top + height + 20, Fmt(x), black, 0.38, 1);
@@ -290,14 +282,7 @@ void DrawLogXPanel(io::Canvas& canvas, int left, int top, int width, int height,
       if (std::isfinite(s.y[i])) ymax = std::max(ymax, s.y[i]);
     }
   if (!(xmax > xmin)) xmax = xmin * 10.0;
-  // A round upper limit for the linear y axis.
-  const double mag = std::pow(10.0, std::floor(std::log10(ymax > 0 ? ymax : 1.0)));
-  double ytop = mag;
-  for (double f : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (f * mag >= ymax) {
-      ytop = f * mag;
-      break;
-    }
+  const double ytop = io::RoundAxisLimit(ymax);  // a round upper limit for the linear y axis
   const double lx0 = std::log10(xmin), lx1 = std::log10(xmax);
   auto X = [&](double x) { return left + (std::log10(x) - lx0) / (lx1 - lx0) * width; };
   auto Y = [&](double y) { return top + height - y / ytop * height; };  // row, down

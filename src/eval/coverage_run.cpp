@@ -72,9 +72,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
       r.true_cleaned->AddPose(path[seen]);
     }
     if (s.time >= next_sample) {
-      const Pose2 est = filter.Estimate(), truth = robot.true_pose();
-      r.localization.push_back(
-          {s.time, est.DistanceTo(truth), AngleDiff(est.theta, truth.theta), mode_part, truth, est});
+      r.localization.push_back({s.time, mode_part, robot.true_pose(), filter.Estimate()});
       next_sample += kLocalizationSampleInterval;
     }
     if (on_frame && (s.time >= next_frame || s.mode == planner::CleanerMode::kDone)) {

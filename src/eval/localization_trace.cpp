@@ -37,14 +37,6 @@ io::Rgb BandColour(int stretch) {
   return {light(c.r), light(c.g), light(c.b)};
 }
 
-// A round upper limit >= v (1, 2, 2.5, 5 times a power of ten).
-double RoundUp(double v) {
-  const double mag = std::pow(10.0, std::floor(std::log10(v > 0 ? v : 1.0)));
-  for (double f : {1.0, 2.0, 2.5, 5.0})
-    if (f * mag >= v) return f * mag;
-  return 10.0 * mag;
-}
-
 // One panel: y(t) over the motion bands, a dashed reference line at `reference` (if > 0).
 void DrawPanel(io::Canvas& canvas, int left, int top, int width, int height, const std::string& title,
                const std::vector<LocalizationSample>& trace, double (*value)(const LocalizationSample&),
@@ -54,7 +46,7 @@ void DrawPanel(io::Canvas& canvas, int left, int top, int width, int height, con
   const double t_end = std::max(trace.back().time_s, 1.0) / 60.0;
   double y_max = y_floor;
   for (const auto& s : trace) y_max = std::max(y_max, value(s));
-  const double y_top = std::min(RoundUp(1.05 * y_max), y_ceiling);  // the curve's peak below the frame
+  const double y_top = std::min(io::RoundAxisLimit(1.05 * y_max), y_ceiling);  // the curve's peak below the frame
   auto X = [&](double t_s) { return left + t_s / 60.0 / t_end * width; };
   auto Y = [&](double y) { return top + height - std::min(y, y_top) / y_top * height; };
   for (size_t i = 0; i < trace.size();) {
@@ -71,7 +63,7 @@ void DrawPanel(io::Canvas& canvas, int left, int top, int width, int height, con
     canvas.Line(P(left - 4, Y(y)), P(left, Y(y)), black, 1);
     canvas.TextPx(left - 50, int(Y(y)) + 4, Number(y, "%.3g"), black, 0.38, 1);
   }
-  const double t_step = RoundUp(t_end / 10.0);
+  const double t_step = io::RoundAxisLimit(t_end / 10.0);
   for (double t = 0.0; t <= t_end + 1e-9; t += t_step) {
     canvas.Line(P(X(60 * t), top + height), P(X(60 * t), top + height + 5), black, 1);
     canvas.TextPx(int(X(60 * t)) - 10, top + height + 19, Number(t, "%.0f"), black, 0.38, 1);
@@ -96,10 +88,10 @@ LocalizationSummary SummarizeLocalization(const std::vector<LocalizationSample>&
   if (trace.empty()) return s;
   size_t lost = 0;
   for (const LocalizationSample& x : trace) {
-    s.mean_position_error_m += x.position_error_m;
-    s.max_position_error_m = std::max(s.max_position_error_m, x.position_error_m);
-    s.max_abs_heading_error_rad = std::max(s.max_abs_heading_error_rad, std::abs(x.heading_error_rad));
-    if (x.position_error_m > kLostPositionError) {
+    s.mean_position_error_m += x.PositionError();
+    s.max_position_error_m = std::max(s.max_position_error_m, x.PositionError());
+    s.max_abs_heading_error_rad = std::max(s.max_abs_heading_error_rad, std::abs(x.HeadingError()));
+    if (x.PositionError() > kLostPositionError) {
       if (lost++ == 0) s.first_lost_time_s = x.time_s;
     }
   }
@@ -112,8 +104,8 @@ std::string LocalizationCsv(const std::vector<LocalizationSample>& trace) {
   std::ostringstream os;
   os << "time_s,position_error_m,heading_error_rad,motion,part,true_x,true_y,true_theta,est_x,est_y,est_theta\n";
   for (const LocalizationSample& s : trace) {
-    os << Number(s.time_s, "%.1f") << ',' << Number(s.position_error_m, "%.4f") << ','
-       << Number(s.heading_error_rad, "%.4f") << ',' << MotionName(s.stretch) << ',' << (s.stretch >= 0 ? s.stretch : -1);
+    os << Number(s.time_s, "%.1f") << ',' << Number(s.PositionError(), "%.4f") << ','
+       << Number(s.HeadingError(), "%.4f") << ',' << MotionName(s.stretch) << ',' << (s.stretch >= 0 ? s.stretch : -1);
     for (const Pose2* p : {&s.truth, &s.estimate})
       os << ',' << Number(p->x, "%.4f") << ',' << Number(p->y, "%.4f") << ',' << Number(p->theta, "%.4f");
     os << '\n';
@@ -129,10 +121,10 @@ io::Canvas DrawLocalizationError(const std::vector<LocalizationSample>& trace, c
   DrawPanel(canvas, left, 64, panel_w, panel_h,
             "position error |estimate - truth| [m]; dashed: " + Number(kLostPositionError, "%.1f") +
                 " m, the lane distance",
-            trace, [](const LocalizationSample& s) { return s.position_error_m; }, 0.5,
+            trace, [](const LocalizationSample& s) { return s.PositionError(); }, 0.5,
             std::numeric_limits<double>::infinity(), kLostPositionError);
   DrawPanel(canvas, left, 64 + panel_h + 62, panel_w, panel_h, "heading error |estimate - truth| [rad]", trace,
-            [](const LocalizationSample& s) { return std::abs(s.heading_error_rad); }, 0.2,
+            [](const LocalizationSample& s) { return std::abs(s.HeadingError()); }, 0.2,
             3.2, 0.0);  // |error| <= pi
   // Legend of the motion bands, and the time axis.
   const int row = height - 16;

@@ -140,4 +140,11 @@ std::string Canvas::EncodePng() const {
 
 void Canvas::SavePng(const std::string& path) const { WriteFileAtomic(path, EncodePng()); }
 
+double RoundAxisLimit(double v) {
+  const double mag = std::pow(10.0, std::floor(std::log10(v > 0 ? v : 1.0)));
+  for (double f : {1.0, 2.0, 2.5, 5.0})
+    if (f * mag >= v) return f * mag;
+  return 10.0 * mag;
+}
+
 }  // namespace meander::io

@@ -14,8 +14,8 @@ namespace {
 std::vector<LocalizationSample> CollapseAtHundredSeconds() {
   std::vector<LocalizationSample> trace;
   for (int t = 0; t < 200; ++t)
-    trace.push_back({double(t), t < 100 ? 0.05 : 1.0, t < 100 ? -0.02 : 0.4, t < 100 ? 0 : kTransitStretch,
-                     Pose2(0.01 * t, 0.0, 0.0), Pose2(0.01 * t, t < 100 ? 0.05 : 1.0, t < 100 ? -0.02 : 0.4)});
+    trace.push_back({double(t), t < 100 ? 0 : kTransitStretch, Pose2(0.01 * t, 0.0, 0.0),
+                     Pose2(0.01 * t, t < 100 ? 0.05 : 1.0, t < 100 ? -0.02 : 0.4)});
   return trace;
 }
 
@@ -26,7 +26,7 @@ TEST(LocalizationTrace, SummaryFindsWhenTheEstimateWasLost) {
   EXPECT_DOUBLE_EQ(s.max_abs_heading_error_rad, 0.4);
   EXPECT_DOUBLE_EQ(s.lost_share, 0.5);
   EXPECT_DOUBLE_EQ(s.first_lost_time_s, 100.0);
-  const LocalizationSummary none = SummarizeLocalization({{0.0, 0.1, 0.0, 0, {}, {}}, {1.0, 0.3, 0.0, 0, {}, {}}});
+  const LocalizationSummary none = SummarizeLocalization({{0.0, 0, {}, Pose2(0.1, 0.0, 0.0)}, {1.0, 0, {}, Pose2(0.0, 0.3, 0.0)}});
   EXPECT_DOUBLE_EQ(none.lost_share, 0.0);  // 0.3 m is the threshold, not beyond it
   EXPECT_DOUBLE_EQ(none.first_lost_time_s, -1.0);
 }

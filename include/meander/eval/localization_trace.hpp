@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "meander/core/angles.hpp"
 #include "meander/core/pose2.hpp"
 #include "meander/io/canvas.hpp"
 
@@ -21,10 +22,11 @@ constexpr double kLostPositionError = 0.3;
 
 struct LocalizationSample {
   double time_s = 0.0;
-  double position_error_m = 0.0;
-  double heading_error_rad = 0.0;  // estimate − truth, wrapped to (−π, π]
-  int stretch = 0;                 // the motion: part id >= 0, or kTransitStretch, kSweepStretch, kEdgeStretch
+  int stretch = 0;  // the motion: part id >= 0, or kTransitStretch, kSweepStretch, kEdgeStretch
   Pose2 truth, estimate;
+
+  double PositionError() const { return estimate.DistanceTo(truth); }                  // [m]
+  double HeadingError() const { return AngleDiff(estimate.theta, truth.theta); }      // [rad] estimate − truth, wrapped
 };
 
 struct LocalizationSummary {

@@ -14,6 +14,9 @@ struct Rgb {
   uint8_t r = 0, g = 0, b = 0;
 };
 
+// A round axis limit >= v for plots: 1, 2, 2.5 or 5 times a power of ten (v <= 0: 1).
+double RoundAxisLimit(double v);
+
 class Canvas {
  public:
   // The world window [x_min, x_max] x [y_min, y_max] drawn at px_per_metre, white background.
