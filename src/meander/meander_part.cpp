@@ -242,33 +242,39 @@ void MeanderPart::CaptureNode(bool correct) {
   p.node.stamp = p.node.view.stamp;
   if (spec_.before_node) spec_.before_node(p.node.ranges);
   const auto prev = PreviousLane();
+  const Pose2 est = filter_.Estimate();
   if (correct && options_.corrections && prev) {
-    const Pose2 est = filter_.Estimate();
-    for (const topomap::LandmarkChoice& c : landmarks_.OnLane(map_, *prev, est)) {
-      const topomap::MapNode& lm = map_.node(c.node_id);
-      p.measurements.push_back(homing_.Home(lm.view, p.node.view, Predict(lm.estimate, est)));
-      p.landmark_ids.push_back(c.node_id);
-      p.cue = c.cue;
-      ++progress_.homing_calls;
-    }
+    for (const topomap::LandmarkChoice& c : landmarks_.OnLane(map_, *prev, est))
+      AddHoming(p, c.node_id, p.node.view, est, c.cue);
   } else if (options_.corrections && !prev && progress_.lane == 0 && spec_.guide == FirstLaneGuide::kMapNodes &&
              spec_.nearby_landmark_radius > 0.0) {
     // No border lane (a first lane across lane ends, from a frontier or on free floor): home
     // against earlier parts' nodes around the robot, one per sector, so that the first lane is
     // not on odometry alone (§10.1: "referring to nearby landmark views").
-    const Pose2 est = filter_.Estimate();
-    for (int id : map_.NodesAround(est.position(), spec_.nearby_landmark_radius, 4)) {
-      const topomap::MapNode& lm = map_.node(id);
-      if (lm.part_id == spec_.part_id) continue;
-      p.measurements.push_back(homing_.Home(lm.view, p.node.view, Predict(lm.estimate, est)));
-      p.landmark_ids.push_back(id);
-      p.cue = localization::HomingCue::kBoth;
-      ++progress_.homing_calls;
-    }
+    for (int id : map_.NodesAround(est.position(), spec_.nearby_landmark_radius, 4))
+      if (map_.node(id).part_id != spec_.part_id) AddHoming(p, id, p.node.view, est, localization::HomingCue::kBoth);
+  }
+  if (options_.corrections && spec_.cross_landmark_radius > 0.0) {
+    // Earlier parts' nodes around the robot that are not landmarks already (PartSpec).
+    const std::vector<int> chosen = p.landmark_ids;
+    const auto other = [&](const topomap::MapNode& n) {
+      return n.part_id != spec_.part_id && std::find(chosen.begin(), chosen.end(), n.id) == chosen.end();
+    };
+    for (int id : map_.NodesAround(est.position(), spec_.cross_landmark_radius, spec_.cross_landmark_sectors, other))
+      AddHoming(p, id, p.node.view, est, localization::HomingCue::kBoth);
   }
   ++progress_.lane_nodes;
   pending_.push_back(std::move(p));
   ProcessPending(false);
+}
+
+void MeanderPart::AddHoming(PendingCorrection& p, int node_id, const homing::View& view, const Pose2& est,
+                            localization::HomingCue cue) {
+  const topomap::MapNode& lm = map_.node(node_id);
+  p.measurements.push_back(homing_.Home(lm.view, view, Predict(lm.estimate, est)));
+  p.landmark_ids.push_back(node_id);
+  p.cues.push_back(cue);
+  ++progress_.homing_calls;
 }
 
 void MeanderPart::CompassCorrection() {
@@ -280,13 +286,7 @@ void MeanderPart::CompassCorrection() {
   p.capture = filter_.step();
   const homing::View view = robot_.CaptureView();
   const Pose2 est = filter_.Estimate();
-  for (const topomap::LandmarkChoice& c : choices) {
-    const topomap::MapNode& lm = map_.node(c.node_id);
-    p.measurements.push_back(homing_.Home(lm.view, view, Predict(lm.estimate, est)));
-    p.landmark_ids.push_back(c.node_id);
-    p.cue = c.cue;
-    ++progress_.homing_calls;
-  }
+  for (const topomap::LandmarkChoice& c : choices) AddHoming(p, c.node_id, view, est, c.cue);
   pending_.push_back(std::move(p));
   ProcessPending(false);
 }
@@ -299,7 +299,7 @@ void MeanderPart::ProcessPending(bool flush) {
     if (!p.measurements.empty()) {
       std::vector<localization::LandmarkMeasurement> ms;
       for (size_t i = 0; i < p.measurements.size(); ++i)
-        ms.push_back({p.measurements[i], &map_.node(p.landmark_ids[i]).cloud, p.cue});
+        ms.push_back({p.measurements[i], &map_.node(p.landmark_ids[i]).cloud, p.cues[i]});
       filter_.CorrectHoming(ms, p.capture);
     }
     if (p.add_node) {

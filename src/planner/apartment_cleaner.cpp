@@ -779,6 +779,8 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     }
     if (cand.border_lane_id) spec.border_lane = topomap::LaneKey{cand.parent_part, *cand.border_lane_id};
     spec.nearby_landmark_radius = config_.cleaner.transit_landmark_radius;  // used only without a border lane
+    spec.cross_landmark_radius = config_.cleaner.part_cross_landmark_radius;
+    spec.cross_landmark_sectors = config_.cleaner.transit_landmark_sectors;
     // The part the planner chose, not a different one: its lanes are never longer than the first
     // lane along the border (§10.1), and it has at most a couple of lanes more than predicted, so
     // that it does not run on over floor already cleaned (the part itself knows no cleaned map).

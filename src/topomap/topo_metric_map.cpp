@@ -94,13 +94,18 @@ std::vector<int> TopoMetricMap::NodesWithin(const Eigen::Vector2d& position, dou
 
 std::vector<int> TopoMetricMap::NodesAround(const Eigen::Vector2d& position, double radius,
                                             int sectors) const {
+  return NodesAround(position, radius, sectors, [](const MapNode&) { return true; });
+}
+
+std::vector<int> TopoMetricMap::NodesAround(const Eigen::Vector2d& position, double radius, int sectors,
+                                            const std::function<bool(const MapNode&)>& accept) const {
   if (sectors < 1) throw std::invalid_argument("TopoMetricMap::NodesAround: sectors must be >= 1");
   std::vector<std::pair<double, int>> best(static_cast<size_t>(sectors), {HUGE_VAL, -1});
   const double r2 = radius * radius;
   for (const MapNode& n : nodes_) {
     const Eigen::Vector2d d = n.estimate.position() - position;
     const double d2 = d.squaredNorm();
-    if (d2 > r2) continue;
+    if (d2 > r2 || !accept(n)) continue;
     const double a = WrapAngle2Pi(std::atan2(d.y(), d.x()));
     const int s = std::min(sectors - 1, static_cast<int>(a / kTwoPi * sectors));
     if (d2 < best[static_cast<size_t>(s)].first) best[static_cast<size_t>(s)] = {d2, n.id};

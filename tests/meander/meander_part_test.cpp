@@ -55,6 +55,7 @@ class FakeRobot : public control::RobotInterface, public homing::HomingMethod {
   bool NeedsImages() const override { return false; }
 
   const Pose2& pose() const { return pose_; }
+  void Place(const Pose2& pose) { pose_ = pose; }  // carried elsewhere (between parts)
   double max_y() const { return max_y_; }
   int calls() const { return calls_; }
 
@@ -159,6 +160,45 @@ TEST(MeanderPart, FirstLaneWithoutBorderLaneHomesAgainstNearbyNodesOfEarlierPart
       EXPECT_EQ(rig.robot.calls(), calls_before);
     }
   }
+}
+
+// A part whose start estimate is 0.2 m off (the error an apartment run carries from part to
+// part) and whose first lane has nothing to home against: with cross landmarks its nodes home
+// against the earlier part's nodes beside it and the estimate comes back; without, it stays off.
+TEST(MeanderPart, CrossLandmarksPullADriftedPartBackOntoTheEarlierPart) {
+  std::map<double, double> error;  // cross radius -> final |estimate - truth| [m]
+  for (const double radius : {0.0, 1.0}) {
+    Rig rig(4.0, 3.0, {0.5, 0.3, 0.0});
+    MeanderPartOptions o;
+    o.max_lanes = 1;
+    PartSpec first;
+    first.max_lane_length = 2.0;
+    MeanderPart(o, {}, RobotGeometry{}, first, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot).Run();
+    const int part0_nodes = rig.map.size();
+    // The robot is put one lane distance beside the end of part 0's lane, facing back along it;
+    // its estimate says 0.2 m further from the lane, with a cloud as wide as that error (100
+    // particles evenly over y +- 0.25 m around the estimate).
+    const Pose2 truth{rig.robot.pose().x, 0.6, kPi};
+    rig.robot.Place(truth);
+    std::vector<localization::Particle> spread;
+    for (int i = 0; i < 100; ++i) spread.push_back({truth.x, truth.y + 0.2 + 0.005 * (i - 49.5), truth.theta, 0.01});
+    rig.filter.SetCloud(localization::ParticleCloud(spread));
+    PartSpec next;
+    next.part_id = 1;
+    next.lane_angle = kPi;  // back along part 0's lane, on odometry alone but for cross landmarks
+    next.next_side = Side::kLeft;
+    next.guide = FirstLaneGuide::kMapNodes;
+    next.max_lane_length = 1.5;
+    next.cross_landmark_radius = radius;
+    MeanderPart part(o, {}, RobotGeometry{}, next, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot);
+    part.Run();
+    ASSERT_GT(rig.map.size(), part0_nodes + 5) << radius;
+    if (radius == 0.0) EXPECT_EQ(part.progress().homing_calls, 0);
+    else EXPECT_GT(part.progress().homing_calls, rig.map.size() - part0_nodes);  // several a node
+    error[radius] = (rig.filter.Estimate().position() - rig.robot.pose().position()).norm();
+  }
+  EXPECT_GT(error[0.0], 0.15);
+  EXPECT_LT(error[1.0], 0.5 * error[0.0]);
 }
 
 }  // namespace

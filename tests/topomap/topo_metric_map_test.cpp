@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "topomap_test_util.hpp"
 
 namespace meander::topomap {
@@ -60,6 +62,16 @@ TEST(TopoMetricMap, NodesNearAPositionAcrossPartsAndDirections) {
   EXPECT_EQ(above, 2);
   EXPECT_EQ(below, 2);
   EXPECT_THROW(map.NodesAround({0, 0}, 1.0, 0), std::invalid_argument);
+
+  // Only lane 1's nodes accepted: the refused lane 0 below hides nothing, so the two lower
+  // quadrants are empty and the upper two hold lane 1's nearest nodes, as before.
+  const std::vector<int> lane1 =
+      map.NodesAround({1.0, 0.15}, 0.5, 4, [](const MapNode& n) { return n.lane_id == 1; });
+  ASSERT_EQ(lane1.size(), 2u);
+  for (int id : lane1) EXPECT_EQ(map.node(id).lane_id, 1);
+  for (int id : around) {
+    if (map.node(id).estimate.y > 0.15) EXPECT_NE(std::find(lane1.begin(), lane1.end(), id), lane1.end());
+  }
 }
 
 }  // namespace

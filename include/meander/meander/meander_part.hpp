@@ -100,7 +100,7 @@ class MeanderPart {
     localization::StepId capture = 0;
     std::vector<int> landmark_ids;
     std::vector<homing::HomingMeasurement> measurements;
-    localization::HomingCue cue = localization::HomingCue::kBoth;
+    std::vector<localization::HomingCue> cues;  // per measurement
     bool add_node = false;
     topomap::MapNode node;  // id, cloud and estimate filled in when applied
     size_t lane_index = 0;  // into lanes_
@@ -119,6 +119,9 @@ class MeanderPart {
   void Finish(PartEnd why);
   WheelOdometry Move(const control::WheelCommand& command, double k_odo);
   void CaptureNode(bool correct);
+  // Homes `view` against `node_id`'s view and queues the result in `p`.
+  void AddHoming(PendingCorrection& p, int node_id, const homing::View& view, const Pose2& est,
+                 localization::HomingCue cue);
   void CompassCorrection();
   void ProcessPending(bool flush);
   double FrontClearance(const RangeScan& scan) const;

@@ -35,6 +35,14 @@ struct PartSpec {
   // kMapNodes without a border_lane: lane 0's nodes home against earlier parts' nodes within this
   // radius of the estimate (one per quarter sector) [m]; 0 = lane 0 on odometry alone.
   double nearby_landmark_radius = 0.0;
+  // Whole-apartment runs: every map node of every lane also homes against earlier parts' nodes
+  // within this radius of the estimate (the nearest in each of cross_landmark_sectors sectors,
+  // besides the previous lane's landmarks). A part's lanes otherwise refer only to the lane
+  // before them, so each part adds its error to its parent's and the map drifts part by part;
+  // nodes of other parts near it tie it to the map around it (§10.1: "referring to nearby
+  // landmark views"). 0 = none (the paper's part).
+  double cross_landmark_radius = 0.0;
+  int cross_landmark_sectors = 4;
   // [m] lanes end after this length; 0 = no limit beyond snapshots, obstacles and the previous lane.
   double max_lane_length = 0.0;
   // The robot's belief of what it has already cleaned (whole-apartment runs): the share [0, 1] of

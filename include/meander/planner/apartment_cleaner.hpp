@@ -62,6 +62,7 @@ struct ApartmentCleanerOptions {
   double transit_correction_distance = 0.1;  // [m] a homing correction every D on transit (§3.3: D = 0.1)
   double transit_landmark_radius = 1.0;       // [m] landmarks for transit corrections within this
   int transit_landmark_sectors = 4;           // at most one per sector: constraints in different directions (§10.4)
+  double part_cross_landmark_radius = 0.0;    // [m] parts' nodes also home against other parts' nodes within this (0: off)
   int max_drops = 3;                  // a start that failed this often (from different places) is dropped for good
   double retry_distance = 0.5;        // [m] a failed start is retried only from at least this far away
   int max_stuck_backups = 6;          // backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part
@@ -196,6 +197,8 @@ struct ApartmentCleanerOptions {
     v("transit_correction_distance", transit_correction_distance, 0.01, 10.0, "homing correction spacing on transit [m] (§3.3: 0.1)");
     v("transit_landmark_radius", transit_landmark_radius, 0.1, 10.0, "landmark search radius on transit [m] (1.0)");
     v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
+    v("part_cross_landmark_radius", part_cross_landmark_radius, 0.0, 10.0,
+      "parts' nodes also home against other parts' nodes within this, one per transit sector [m] (0: off)");
     v("max_drops", max_drops, 1, 1000, "failures after which a candidate start is dropped for good (3)");
     v("retry_distance", retry_distance, 0.0, 10.0, "a failed start is retried only from this far away [m] (0.5)");
     v("max_stuck_backups", max_stuck_backups, 0, 1000, "backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part (6)");

@@ -5,6 +5,7 @@
 // geometry: nothing here assumes straight lanes or one rectangle.
 
 #include <Eigen/Core>
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
@@ -50,6 +51,9 @@ class TopoMetricMap {
   // `position` (sector 0 starts at angle 0 of the map frame). Ids nearest first; at most
   // `sectors` ids; sectors without a node are skipped.
   std::vector<int> NodesAround(const Eigen::Vector2d& position, double radius, int sectors) const;
+  // The same among the nodes `accept` takes (nodes it refuses do not hide others in their sector).
+  std::vector<int> NodesAround(const Eigen::Vector2d& position, double radius, int sectors,
+                               const std::function<bool(const MapNode&)>& accept) const;
 
  private:
   std::vector<MapNode> nodes_;
