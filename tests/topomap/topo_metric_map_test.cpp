@@ -70,7 +70,9 @@ TEST(TopoMetricMap, NodesNearAPositionAcrossPartsAndDirections) {
   ASSERT_EQ(lane1.size(), 2u);
   for (int id : lane1) EXPECT_EQ(map.node(id).lane_id, 1);
   for (int id : around) {
-    if (map.node(id).estimate.y > 0.15) EXPECT_NE(std::find(lane1.begin(), lane1.end(), id), lane1.end());
+    if (map.node(id).estimate.y > 0.15) {
+      EXPECT_NE(std::find(lane1.begin(), lane1.end(), id), lane1.end());
+    }
   }
 }
 
