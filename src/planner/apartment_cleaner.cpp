@@ -288,7 +288,7 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
           compass_disagreement_ += 0.01 * (std::min(d, 0.5) - compass_disagreement_);
         }
       }
-      filter_.CorrectHoming(ms, filter_.step());
+      if (config_.cleaner.edge_homing || status_.mode != CleanerMode::kEdge) filter_.CorrectHoming(ms, filter_.step());
     }
   }
 }

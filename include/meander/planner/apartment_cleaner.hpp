@@ -172,6 +172,9 @@ struct ApartmentCleanerOptions {
   // 0.4: with map_correction on, 0.3 ended passes as lost whose estimate was within 0.05 m of the
   // truth (session 8).
   double edge_lost_disagreement = 0.4;
+  // Homing corrections on the edge pass. Off: the pass still homes (the lost test above needs the
+  // compass disagreement) but corrects only with the range beams against the robot's map.
+  bool edge_homing = true;
   // [m] with the edge pass on, floor this near an obstacle of the belief map is no part's gain
   // (EdgePassBand): the pass's port reaches 0.02-0.32 m from the wall it follows, so a part
   // chasing that band (two-lane parts along walls, each a transit) cleans it twice. 0: parts
@@ -250,6 +253,7 @@ struct ApartmentCleanerOptions {
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
     v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that end the edge pass as wedged (6)");
     v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0: counted, the default; 0.25 repeats less, misses more)");
+    v("edge_homing", edge_homing, "homing corrections on the edge pass (on; off: only measured, for the lost test)");
     v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.4)");
     v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps end the pass [m] (0.3)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
