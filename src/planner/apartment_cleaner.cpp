@@ -265,7 +265,7 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
     const RangeScan scan = robot_.ReadRanges();
     // Against the map as it was before this scan: a scan matched against itself says nothing.
     if (config_.cleaner.corrections && config_.cleaner.map_correction) CorrectAgainstMap(scan);
-    occupancy_.InsertScan(filter_.Estimate(), scan);
+    if (config_.cleaner.edge_map_updates || status_.mode != CleanerMode::kEdge) occupancy_.InsertScan(filter_.Estimate(), scan);
   }
   if (config_.cleaner.corrections && *since_correction >= config_.cleaner.transit_correction_distance) {
     *since_correction = 0.0;
@@ -286,6 +286,7 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
           // beyond 0.3 rad along walls) and a stretch of poor views are not a lost estimate.
           const double d = std::abs(AngleDiff(ms.back().measurement.compass, predicted.compass));
           compass_disagreement_ += 0.01 * (std::min(d, 0.5) - compass_disagreement_);
+          if (config_.cleaner.transit_homing_gate > 0.0 && d > config_.cleaner.transit_homing_gate) ms.pop_back();
         }
       }
       if (config_.cleaner.edge_homing || status_.mode != CleanerMode::kEdge) filter_.CorrectHoming(ms, filter_.step());

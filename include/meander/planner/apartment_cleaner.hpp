@@ -62,7 +62,12 @@ struct ApartmentCleanerOptions {
   double transit_correction_distance = 0.1;  // [m] a homing correction every D on transit (§3.3: D = 0.1)
   double transit_landmark_radius = 1.0;       // [m] landmarks for transit corrections within this
   int transit_landmark_sectors = 4;           // at most one per sector: constraints in different directions (§10.4)
-  double part_cross_landmark_radius = 0.0;    // [m] parts' nodes also home against other parts' nodes within this (0: off)
+  double transit_homing_gate = 0.0;           // [rad] > 0: transit homing whose compass is this far from the prediction is not used
+  // [m] every map node of a part also homes against other parts' nodes within this (0: off). 1 m,
+  // min-warping, 10 seeds (session 10, edge_homing off): apartment_a 87.2 -> 90.7 %, docked 7 -> 9;
+  // but the family apartment (also edge_map_updates off) 83.9 -> 78.2 %, two runs at 68 and 47 %.
+  // Off until that is understood.
+  double part_cross_landmark_radius = 0.0;
   int max_drops = 3;                  // a start that failed this often (from different places) is dropped for good
   double retry_distance = 0.5;        // [m] a failed start is retried only from at least this far away
   int max_stuck_backups = 6;          // backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part
@@ -173,8 +178,18 @@ struct ApartmentCleanerOptions {
   // truth (session 8).
   double edge_lost_disagreement = 0.4;
   // Homing corrections on the edge pass. Off: the pass still homes (the lost test above needs the
-  // compass disagreement) but corrects only with the range beams against the robot's map.
+  // compass disagreement) but corrects only with the range beams against the robot's map. A body
+  // 1 cm from the wall sees the wall at a parallax no map node saw it at, and min-warping's wrong
+  // compass there turned estimates round on the pass (family seeds 2 and 4, session 9: lost, 4.7
+  // and 7.5 m off the dock; off: docked within 0.07 m). Not yet measured over 10 seeds on its own:
+  // on by default (docs/RESULTS.md, session 10).
   bool edge_homing = true;
+  // Range scans of the edge pass written into the robot's occupancy map. Off: the pass corrects
+  // against the map its parts and transits built and does not redraw the walls it follows at its
+  // own, possibly drifting, estimate, which the map correction would then follow (apartment_a,
+  // min-warping, seed 5: 7.1 m off the dock with, 0.08 m without; but over 10 seeds, with the cross
+  // landmarks, 89.3 % and 7 docked against 90.7 % and 9 with). On by default.
+  bool edge_map_updates = true;
   // [m] with the edge pass on, floor this near an obstacle of the belief map is no part's gain
   // (EdgePassBand): the pass's port reaches 0.02-0.32 m from the wall it follows, so a part
   // chasing that band (two-lane parts along walls, each a transit) cleans it twice. 0: parts
@@ -200,6 +215,8 @@ struct ApartmentCleanerOptions {
     v("transit_correction_distance", transit_correction_distance, 0.01, 10.0, "homing correction spacing on transit [m] (§3.3: 0.1)");
     v("transit_landmark_radius", transit_landmark_radius, 0.1, 10.0, "landmark search radius on transit [m] (1.0)");
     v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
+    v("transit_homing_gate", transit_homing_gate, 0.0, 3.2,
+      "transit, sweep and edge-pass homing whose compass is further than this from the estimate's prediction is not used [rad] (0: all used)");
     v("part_cross_landmark_radius", part_cross_landmark_radius, 0.0, 10.0,
       "parts' nodes also home against other parts' nodes within this, one per transit sector [m] (0: off)");
     v("max_drops", max_drops, 1, 1000, "failures after which a candidate start is dropped for good (3)");
@@ -253,6 +270,7 @@ struct ApartmentCleanerOptions {
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
     v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that end the edge pass as wedged (6)");
     v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0: counted, the default; 0.25 repeats less, misses more)");
+    v("edge_map_updates", edge_map_updates, "the edge pass writes its range scans into the occupancy map (on)");
     v("edge_homing", edge_homing, "homing corrections on the edge pass (on; off: only measured, for the lost test)");
     v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.4)");
     v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps end the pass [m] (0.3)");
