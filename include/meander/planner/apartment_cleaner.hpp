@@ -65,7 +65,7 @@ struct ApartmentCleanerOptions {
   double transit_homing_gate = 0.0;           // [rad] > 0: transit homing whose compass is this far from the prediction is not used
   // [m] every map node of a part also homes against other parts' nodes within this (0: off). 1 m,
   // min-warping, 10 seeds (session 10, edge_homing off): apartment_a 87.2 -> 90.7 %, docked 7 -> 9;
-  // but the family apartment (also edge_map_updates off) 83.9 -> 78.2 %, two runs at 68 and 47 %.
+  // but the family apartment (also edge_map_updates off) 83.9 -> 78.2 %, two runs at 67 and 47 %.
   // Off until that is understood.
   double part_cross_landmark_radius = 0.0;
   int max_drops = 3;                  // a start that failed this often (from different places) is dropped for good
