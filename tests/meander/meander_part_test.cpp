@@ -77,6 +77,34 @@ struct Rig {
       : robot(width, depth, start), filter(localization::ParticleFilterOptions{}, RobotGeometry{}, start, Rng(1)) {}
 };
 
+// Runs a part of one lane with `spec` from where the rig stands; returns its progress.
+PartProgress RunOneLane(Rig& rig, const PartSpec& spec) {
+  MeanderPartOptions o;
+  o.max_lanes = 1;
+  MeanderPart part(o, {}, RobotGeometry{}, spec, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot);
+  part.Run();
+  return part.progress();
+}
+
+// Part 0: one lane of `length` along the wall, from where the rig stands.
+void RunOneLanePart(Rig& rig, double length) {
+  PartSpec first;
+  first.max_lane_length = length;
+  RunOneLane(rig, first);
+}
+
+// Part 1: a one-lane part along `angle` from where the robot stands, its first lane guided by
+// map nodes but without a border lane.
+PartSpec NextPartWithoutBorder(double angle, Side side, double length) {
+  PartSpec next;
+  next.part_id = 1;
+  next.lane_angle = angle;
+  next.next_side = side;
+  next.guide = FirstLaneGuide::kMapNodes;
+  next.max_lane_length = length;
+  return next;
+}
+
 TEST(MeanderPart, DrivesParallelReversedLanesAwayFromTheWall) {
   Rig rig(3.0, 3.0, {0.5, 0.3, 0.0});  // wall 0.3 m to the right (y = 0)
   MeanderPartOptions o;
@@ -135,28 +163,18 @@ TEST(MeanderPart, EndsWhenNoFurtherLaneFits) {
 TEST(MeanderPart, FirstLaneWithoutBorderLaneHomesAgainstNearbyNodesOfEarlierParts) {
   for (const double radius : {0.0, 1.0}) {
     Rig rig(4.0, 3.0, {0.5, 0.3, 0.0});
-    MeanderPartOptions o;
-    o.max_lanes = 1;
-    PartSpec first;
-    first.max_lane_length = 1.0;
-    MeanderPart(o, {}, RobotGeometry{}, first, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot).Run();
+    RunOneLanePart(rig, 1.0);
     const int calls_before = rig.robot.calls();
     const int nodes_before = rig.map.size();
-    PartSpec next;
-    next.part_id = 1;
-    next.lane_angle = kPi / 2;  // away from part 0's lane, along +y
-    next.next_side = Side::kRight;
-    next.guide = FirstLaneGuide::kMapNodes;
-    next.max_lane_length = 0.8;
+    PartSpec next = NextPartWithoutBorder(kPi / 2, Side::kRight, 0.8);  // away from part 0's lane, along +y
     next.nearby_landmark_radius = radius;
-    MeanderPart part(o, {}, RobotGeometry{}, next, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot);
-    part.Run();
+    const PartProgress progress = RunOneLane(rig, next);
     ASSERT_GT(rig.map.size(), nodes_before + 3) << radius;
     if (radius > 0) {
-      EXPECT_GT(part.progress().homing_calls, 0);
+      EXPECT_GT(progress.homing_calls, 0);
       EXPECT_GT(rig.robot.calls(), calls_before);
     } else {
-      EXPECT_EQ(part.progress().homing_calls, 0);
+      EXPECT_EQ(progress.homing_calls, 0);
       EXPECT_EQ(rig.robot.calls(), calls_before);
     }
   }
@@ -169,11 +187,7 @@ TEST(MeanderPart, CrossLandmarksPullADriftedPartBackOntoTheEarlierPart) {
   std::map<double, double> error;  // cross radius -> final |estimate - truth| [m]
   for (const double radius : {0.0, 1.0}) {
     Rig rig(4.0, 3.0, {0.5, 0.3, 0.0});
-    MeanderPartOptions o;
-    o.max_lanes = 1;
-    PartSpec first;
-    first.max_lane_length = 2.0;
-    MeanderPart(o, {}, RobotGeometry{}, first, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot).Run();
+    RunOneLanePart(rig, 2.0);
     const int part0_nodes = rig.map.size();
     // The robot is put one lane distance beside the end of part 0's lane, facing back along it;
     // its estimate says 0.2 m further from the lane, with a cloud as wide as that error (100
@@ -183,18 +197,13 @@ TEST(MeanderPart, CrossLandmarksPullADriftedPartBackOntoTheEarlierPart) {
     std::vector<localization::Particle> spread;
     for (int i = 0; i < 100; ++i) spread.push_back({truth.x, truth.y + 0.2 + 0.005 * (i - 49.5), truth.theta, 0.01});
     rig.filter.SetCloud(localization::ParticleCloud(spread));
-    PartSpec next;
-    next.part_id = 1;
-    next.lane_angle = kPi;  // back along part 0's lane, on odometry alone but for cross landmarks
-    next.next_side = Side::kLeft;
-    next.guide = FirstLaneGuide::kMapNodes;
-    next.max_lane_length = 1.5;
+    // Back along part 0's lane, on odometry alone but for the cross landmarks.
+    PartSpec next = NextPartWithoutBorder(kPi, Side::kLeft, 1.5);
     next.cross_landmark_radius = radius;
-    MeanderPart part(o, {}, RobotGeometry{}, next, rig.robot, rig.filter, rig.map, rig.landmarks, rig.robot);
-    part.Run();
+    const PartProgress progress = RunOneLane(rig, next);
     ASSERT_GT(rig.map.size(), part0_nodes + 5) << radius;
-    if (radius == 0.0) EXPECT_EQ(part.progress().homing_calls, 0);
-    else EXPECT_GT(part.progress().homing_calls, rig.map.size() - part0_nodes);  // several a node
+    if (radius == 0.0) EXPECT_EQ(progress.homing_calls, 0);
+    else EXPECT_GT(progress.homing_calls, rig.map.size() - part0_nodes);  // several a node
     error[radius] = (rig.filter.Estimate().position() - rig.robot.pose().position()).norm();
   }
   EXPECT_GT(error[0.0], 0.15);
