@@ -255,8 +255,9 @@ void MeanderPart::CaptureNode(bool correct) {
       if (map_.node(id).part_id != spec_.part_id) AddHoming(p, id, p.node.view, est, localization::HomingCue::kBoth);
   }
   if (options_.corrections && spec_.cross_landmark_radius > 0.0) {
-    // Earlier parts' nodes around the robot that are not landmarks already (PartSpec).
-    const std::vector<int> chosen = p.landmark_ids;
+    // Earlier parts' nodes around the robot that are not landmarks already (PartSpec). The
+    // search finishes before AddHoming extends landmark_ids.
+    const std::vector<int>& chosen = p.landmark_ids;
     const auto other = [&](const topomap::MapNode& n) {
       return n.part_id != spec_.part_id && std::find(chosen.begin(), chosen.end(), n.id) == chosen.end();
     };

@@ -286,7 +286,6 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
           // beyond 0.3 rad along walls) and a stretch of poor views are not a lost estimate.
           const double d = std::abs(AngleDiff(ms.back().measurement.compass, predicted.compass));
           compass_disagreement_ += 0.01 * (std::min(d, 0.5) - compass_disagreement_);
-          if (config_.cleaner.transit_homing_gate > 0.0 && d > config_.cleaner.transit_homing_gate) ms.pop_back();
         }
       }
       if (config_.cleaner.edge_homing || status_.mode != CleanerMode::kEdge) filter_.CorrectHoming(ms, filter_.step());

@@ -62,7 +62,6 @@ struct ApartmentCleanerOptions {
   double transit_correction_distance = 0.1;  // [m] a homing correction every D on transit (§3.3: D = 0.1)
   double transit_landmark_radius = 1.0;       // [m] landmarks for transit corrections within this
   int transit_landmark_sectors = 4;           // at most one per sector: constraints in different directions (§10.4)
-  double transit_homing_gate = 0.0;           // [rad] > 0: transit homing whose compass is this far from the prediction is not used
   // [m] every map node of a part also homes against other parts' nodes within this (0: off). 1 m,
   // min-warping, 10 seeds (session 10, edge_homing off): apartment_a 87.2 -> 90.7 %, docked 7 -> 9;
   // but the family apartment (also edge_map_updates off) 83.9 -> 78.2 %, two runs at 67 and 47 %.
@@ -215,8 +214,6 @@ struct ApartmentCleanerOptions {
     v("transit_correction_distance", transit_correction_distance, 0.01, 10.0, "homing correction spacing on transit [m] (§3.3: 0.1)");
     v("transit_landmark_radius", transit_landmark_radius, 0.1, 10.0, "landmark search radius on transit [m] (1.0)");
     v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
-    v("transit_homing_gate", transit_homing_gate, 0.0, 3.2,
-      "transit, sweep and edge-pass homing whose compass is further than this from the estimate's prediction is not used [rad] (0: all used)");
     v("part_cross_landmark_radius", part_cross_landmark_radius, 0.0, 10.0,
       "parts' nodes also home against other parts' nodes within this, one per transit sector [m] (0: off)");
     v("max_drops", max_drops, 1, 1000, "failures after which a candidate start is dropped for good (3)");
