@@ -241,6 +241,7 @@ void RegisterCleanCommand(CLI::App& app) {
           {"lost_threshold_m", eval::kLostPositionError},
           {"first_lost_time_s", loc.first_lost_time_s}}},
         {"wheel_scale", r.wheel_scale},
+        {"homing_gated", r.homing_gated},
         {"returned_home", r.returned_home},
         {"edge_pass_m", r.edge_pass.length_m},
         {"edge_pass_end", r.edge_pass.end},

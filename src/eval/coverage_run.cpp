@@ -139,6 +139,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.final_position_error_m = filter.Estimate().DistanceTo(robot.true_pose());
   r.final_heading_error_rad = AngleDiff(filter.Estimate().theta, robot.true_pose().theta);
   r.wheel_scale = filter.wheel_scale();
+  r.homing_gated = filter.homing_gated();
   r.nodes = map.size();
   nlohmann::json nodes = nlohmann::json::array();
   for (const topomap::MapNode& n : map.nodes()) {

@@ -71,6 +71,8 @@ struct ParticleFilter::Impl {
   Rng rng;
   std::deque<StepRecord> history;  // consecutive ids; back() is the current step
   std::optional<WheelCalibration> calibration;  // off unless enabled (the paper's filter has none)
+  int64_t gated = 0;         // homing measurements the compass gate kept out
+  int gated_in_a_row = 0;    // ... since the last one it let through
 
   Impl(const ParticleFilterOptions& o, double a, Rng r) : options(o), axle(a), rng(r) {}
 
@@ -186,10 +188,27 @@ bool ParticleFilter::InHistory(StepId capture) const { return impl_->Find(captur
 
 bool ParticleFilter::CorrectHoming(std::span<const LandmarkMeasurement> measurements,
                                    StepId capture) {
+  Impl& im = *impl_;
+  const StepRecord* rec = im.Find(capture);
+  if (rec == nullptr)
+    throw std::out_of_range("ParticleFilter::CorrectHoming: capture step " + std::to_string(capture) + " not in history");
+  const double gate = im.options.homing_compass_gate;
+  const double theta_capture = gate > 0.0 ? rec->corrected.Estimate().theta : 0.0;
   HomingCorrection h;
   for (const LandmarkMeasurement& m : measurements) {
     if (!m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) continue;
     if (!std::isfinite(m.measurement.home_angle) || !std::isfinite(m.measurement.compass)) continue;
+    if (gate > 0.0 && m.cue != HomingCue::kHomeVector) {
+      // compass = θ_landmark − θ_current (DESIGN.md §3), predicted at the two clouds' means.
+      const double predicted = AngleDiff(m.landmark->Estimate().theta, theta_capture);
+      if (std::abs(AngleDiff(m.measurement.compass, predicted)) > gate &&
+          im.gated_in_a_row < im.options.homing_gate_release) {
+        ++im.gated;
+        ++im.gated_in_a_row;
+        continue;
+      }
+      im.gated_in_a_row = 0;
+    }
     h.landmarks.push_back({m.measurement, *m.landmark, m.cue});
   }
   if (h.landmarks.empty()) return false;
@@ -244,6 +263,8 @@ void ParticleFilter::SetCloud(ParticleCloud cloud) {
 void ParticleFilter::EnableWheelCalibration(const WheelCalibrationOptions& options) {
   impl_->calibration.emplace(options, impl_->axle);
 }
+
+int64_t ParticleFilter::homing_gated() const { return impl_->gated; }
 
 double ParticleFilter::wheel_scale() const { return impl_->calibration ? impl_->calibration->scale() : 0.0; }
 

@@ -234,5 +234,56 @@ TEST(ParticleFilter, CorrectionsKeepTheEstimateOnTheTruthWithDelayZeroAndTwo) {
   EXPECT_LT(delayed, 0.03);
 }
 
+// A cloud spread evenly over ±0.8 rad of heading at one position: some of its particles lie
+// wherever a false compass points.
+ParticleCloud SpreadInHeading(const Pose2& centre, int n) {
+  std::vector<Particle> p(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    p[static_cast<size_t>(i)] = {centre.x, centre.y, WrapAngle(centre.theta - 0.8 + 1.6 * i / (n - 1)), 1.0 / n};
+  return ParticleCloud(std::move(p));
+}
+
+// The compass gate (options().homing_compass_gate): a measurement 0.7 rad off the predicted
+// compass turns an ungated cloud onto it, a gated one not at all, until the release lets one in.
+TEST(ParticleFilter, CompassGateKeepsAFalseCompassOutUntilTheRelease) {
+  const Pose2 truth{1.0, 1.0, 0.0};
+  const Pose2 landmark_pose{1.5, 1.0, 0.0};
+  const ParticleCloud landmark = LandmarkAt(landmark_pose, 100);
+  // What a robot turned to θ = −0.7 would have measured: home vector and compass both 0.7 off.
+  const homing::HomingMeasurement false_match = Perfect({truth.x, truth.y, -0.7}, landmark_pose);
+  const LandmarkMeasurement m{false_match, &landmark, HomingCue::kBoth};
+
+  auto run = [&](double gate, int release, int corrections) {
+    ParticleFilterOptions o;
+    o.homing_compass_gate = gate;
+    o.homing_gate_release = release;
+    o.homing_outlier = 0.05;
+    ParticleFilter f(o, kGeometry, truth, Rng(5));
+    f.SetCloud(SpreadInHeading(truth, 100));
+    for (int k = 0; k < corrections; ++k) f.CorrectHoming(std::span(&m, 1), f.step());
+    return std::pair{f.Estimate().theta, f.homing_gated()};
+  };
+  const auto [ungated, none] = run(0.0, 20, 1);
+  EXPECT_LT(ungated, -0.5);  // one false match turned the estimate most of the way
+  EXPECT_EQ(none, 0);
+  const auto [gated, three] = run(0.4, 20, 3);
+  EXPECT_NEAR(gated, 0.0, 1e-9);  // not applied: the spread cloud is untouched
+  EXPECT_EQ(three, 3);
+  const auto [released, kept] = run(0.4, 3, 4);
+  EXPECT_LT(released, -0.5);  // the fourth in a row is applied
+  EXPECT_EQ(kept, 3);
+
+  // A measurement within the gate is applied as without one.
+  const homing::HomingMeasurement near = Perfect({truth.x, truth.y, -0.2}, landmark_pose);
+  const LandmarkMeasurement n{near, &landmark, HomingCue::kBoth};
+  ParticleFilterOptions o;
+  o.homing_compass_gate = 0.4;
+  ParticleFilter f(o, kGeometry, truth, Rng(5));
+  f.SetCloud(SpreadInHeading(truth, 100));
+  EXPECT_TRUE(f.CorrectHoming(std::span(&n, 1), f.step()));
+  EXPECT_LT(f.Estimate().theta, -0.1);
+  EXPECT_EQ(f.homing_gated(), 0);
+}
+
 }  // namespace
 }  // namespace meander::localization

@@ -64,6 +64,7 @@ struct CleaningRunResult {
   double final_position_error_m = 0.0;      // the robot's final estimate vs its true position
   double final_heading_error_rad = 0.0;     // the same for the heading (estimate − truth, wrapped)
   double wheel_scale = 0.0;                 // the differential wheel scale the filter learned (robot side)
+  int64_t homing_gated = 0;                 // homing measurements the filter's compass gate kept out
   bool returned_home = false;
   planner::EdgePassRecord edge_pass;        // robot side: how the edge pass went
   int collisions = 0;

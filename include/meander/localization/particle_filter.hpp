@@ -90,6 +90,8 @@ class ParticleFilter {
   // and predicts with it (WheelCalibration; kept across Reset and SetCloud: it is the robot's
   // knowledge of its wheels, not of its pose).
   void EnableWheelCalibration(const WheelCalibrationOptions& options);
+  // Homing measurements not applied because of the compass gate (options().homing_compass_gate).
+  int64_t homing_gated() const;
   double wheel_scale() const;  // the differential scale now applied (0 when not enabled)
 
   const ParticleFilterOptions& options() const;

@@ -25,6 +25,17 @@ struct ParticleFilterOptions {
   // method's own rate (HomingMethod::OutlierRate: min-warping 0.05, the noise model 0, whose
   // errors are von Mises by construction, so eq. 6 is its exact likelihood).
   double homing_outlier = -1.0;
+  // Compass innovation gate [rad] (not in the paper): a homing measurement whose compass differs
+  // from the one predicted at the means of the current and the landmark cloud by more than this is
+  // not applied. Min-warping has false matches that agree with each other (two neighbouring
+  // landmarks both 0.7 rad off) and a cloud spread in heading has particles where they point; one
+  // such correction turned the estimate 0.75 rad, the lane controller turned the robot after it,
+  // and 9 of 10 family-apartment runs lost their heading so (docs/RESULTS.md, session 11).
+  // 0: no gate.
+  double homing_compass_gate = 0.0;
+  // ... but after this many gated measurements in a row the next one is applied whatever its
+  // compass: a heading that really is off by more than the gate is not locked out for good.
+  int homing_gate_release = 20;
   // Range correction against the robot's own occupancy map (map_range_correction.hpp; not in the
   // paper): σ of a beam end point's distance to the map's nearest obstacle, the share of readings
   // the map does not explain, and the gate beyond which a reading at the mean sees something new.
@@ -57,6 +68,8 @@ struct ParticleFilterOptions {
     v("sigma_range", sigma_range, 1e-4, 1.0, "range reading sigma [m] (§3.4: 0.01)");
     v("range_gate", range_gate, 0.0, 10.0, "a range reading further than this from the one expected at the mean pose is ignored [m] (0.2; 0: none, the paper's filter)");
     v("homing_outlier", homing_outlier, -1.0, 0.5, "share of homing results taken as outliers, uniform over their angles (-1: the homing method's, min-warping 0.05, noise model 0; 0: the paper's eq. 6)");
+    v("homing_compass_gate", homing_compass_gate, 0.0, 3.15, "a homing measurement whose compass is further than this from the predicted one is not applied [rad] (0: no gate)");
+    v("homing_gate_release", homing_gate_release, 1, 100000, "gated homing measurements in a row after which the next one is applied anyway (20)");
     v("sigma_map", sigma_map, 1e-3, 1.0, "map range correction: sigma of a beam end point's distance to the map's nearest obstacle [m] (0.05)");
     v("map_outlier", map_outlier, 1e-6, 0.99, "map range correction: share of readings the map does not explain (0.2)");
     v("map_gate", map_gate, 0.0, 10.0, "map range correction: a reading ending farther than this from the map at the mean pose is skipped [m] (0.25)");
