@@ -2,7 +2,7 @@
 # Compare a setting over plans and seeds: runs `meander clean` for every plan × seed, two runs at a
 # time (one per core), skips runs whose metrics.json exists, and prints per plan the coverage mean
 # with the per-seed values, repeated coverage, runs back within 0.3 m of the dock, collisions,
-# parts, path, transit share and time.
+# parts, path, transit share and time, and the estimate's mean error and shares of time lost.
 #
 #   tools/eval_seeds.sh OUT HOMING LOCALIZATION "PLANS" "SEEDS" [extra meander clean flags...]
 #   e.g. tools/eval_seeds.sh runs/eval/field minwarp filter "studio apartment_a" "1 2 3 4 5 6 7 8 9 10" \
@@ -43,4 +43,13 @@ for p in plans:
           f" repeated {mean('repeated', 100):5.1f} % dock {sum(m['dock_error_m'] < 0.3 for m in ms)}/{n}"
           f" collisions {mean('collisions'):.0f} parts {mean('parts'):.0f} path {mean('path_length_m'):.0f} m"
           f" transit {mean('transit_share', 100):.1f} % sim {mean('sim_time_s', 1 / 60):.0f} min wall {mean('wall_time_s'):.0f} s")
+    loc = [m['localization_error'] for m in ms if 'localization_error' in m]
+    if loc:  # runs with the filter (older metrics.json files have no heading figures)
+        line = (f"{'':18s} estimate: mean error {sum(l['mean_position_error_m'] for l in loc) / len(loc):.2f} m,"
+                f" > 0.3 m off {100 * sum(l['lost_share'] for l in loc) / len(loc):.1f} % of the time")
+        if all('heading_lost_share' in l for l in loc):
+            lost = [l['heading_lost_share'] for l in loc]
+            line += (f", heading > 0.3 rad off {100 * sum(lost) / len(loc):.1f} %"
+                     f" [{' '.join('%.0f' % (100 * x) for x in lost)}]")
+        print(line)
 PY

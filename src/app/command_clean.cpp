@@ -239,7 +239,10 @@ void RegisterCleanCommand(CLI::App& app) {
           {"max_abs_heading_error_rad", loc.max_abs_heading_error_rad},
           {"lost_share", loc.lost_share},
           {"lost_threshold_m", eval::kLostPositionError},
-          {"first_lost_time_s", loc.first_lost_time_s}}},
+          {"first_lost_time_s", loc.first_lost_time_s},
+          {"heading_lost_share", loc.heading_lost_share},
+          {"heading_lost_threshold_rad", eval::kLostHeadingError},
+          {"first_heading_lost_time_s", loc.first_heading_lost_time_s}}},
         {"wheel_scale", r.wheel_scale},
         {"homing_gated", r.homing_gated},
         {"returned_home", r.returned_home},
@@ -295,6 +298,10 @@ void RegisterCleanCommand(CLI::App& app) {
         << Fixed(loc.max_position_error_m, 2) << " m off; more than " << Fixed(eval::kLostPositionError, 1) << " m off "
         << Fixed(100 * loc.lost_share, 1) << " % of the time";
     if (loc.first_lost_time_s >= 0.0) sum << ", first at " << Fixed(loc.first_lost_time_s / 60.0, 1) << " min";
+    sum << "; heading more than " << Fixed(eval::kLostHeadingError, 1) << " rad off "
+        << Fixed(100 * loc.heading_lost_share, 1) << " % of the time";
+    if (loc.first_heading_lost_time_s >= 0.0)
+      sum << ", first at " << Fixed(loc.first_heading_lost_time_s / 60.0, 1) << " min";
     sum << " (localization.png)\n";
     io::WriteFileAtomic(dir + "summary.txt", sum.str());
     std::fputs(sum.str().c_str(), stdout);

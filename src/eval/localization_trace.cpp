@@ -86,7 +86,7 @@ void DrawPanel(io::Canvas& canvas, int left, int top, int width, int height, con
 LocalizationSummary SummarizeLocalization(const std::vector<LocalizationSample>& trace) {
   LocalizationSummary s;
   if (trace.empty()) return s;
-  size_t lost = 0;
+  size_t lost = 0, heading_lost = 0;
   for (const LocalizationSample& x : trace) {
     s.mean_position_error_m += x.PositionError();
     s.max_position_error_m = std::max(s.max_position_error_m, x.PositionError());
@@ -94,9 +94,13 @@ LocalizationSummary SummarizeLocalization(const std::vector<LocalizationSample>&
     if (x.PositionError() > kLostPositionError) {
       if (lost++ == 0) s.first_lost_time_s = x.time_s;
     }
+    if (std::abs(x.HeadingError()) > kLostHeadingError) {
+      if (heading_lost++ == 0) s.first_heading_lost_time_s = x.time_s;
+    }
   }
   s.mean_position_error_m /= double(trace.size());
   s.lost_share = double(lost) / double(trace.size());
+  s.heading_lost_share = double(heading_lost) / double(trace.size());
   return s;
 }
 

@@ -26,9 +26,13 @@ TEST(LocalizationTrace, SummaryFindsWhenTheEstimateWasLost) {
   EXPECT_DOUBLE_EQ(s.max_abs_heading_error_rad, 0.4);
   EXPECT_DOUBLE_EQ(s.lost_share, 0.5);
   EXPECT_DOUBLE_EQ(s.first_lost_time_s, 100.0);
+  EXPECT_DOUBLE_EQ(s.heading_lost_share, 0.5);  // 0.4 rad from t = 100 s on
+  EXPECT_DOUBLE_EQ(s.first_heading_lost_time_s, 100.0);
   const LocalizationSummary none = SummarizeLocalization({{0.0, 0, {}, Pose2(0.1, 0.0, 0.0)}, {1.0, 0, {}, Pose2(0.0, 0.3, 0.0)}});
   EXPECT_DOUBLE_EQ(none.lost_share, 0.0);  // 0.3 m is the threshold, not beyond it
   EXPECT_DOUBLE_EQ(none.first_lost_time_s, -1.0);
+  EXPECT_DOUBLE_EQ(none.heading_lost_share, 0.0);
+  EXPECT_DOUBLE_EQ(none.first_heading_lost_time_s, -1.0);
 }
 
 TEST(LocalizationTrace, CsvHasAHeaderAndARowPerSample) {

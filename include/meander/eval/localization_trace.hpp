@@ -19,6 +19,9 @@ namespace meander::eval {
 // An estimate further than this from the truth is "lost" [m]: the lane distance, beyond which a
 // part's next lane cannot be placed beside the previous one and a transit aims at the wrong door.
 constexpr double kLostPositionError = 0.3;
+// A heading further off than this is "lost" [rad]: the lane controller steers the robot after the
+// estimate, so beyond it lanes cross each other and scans go into the map turned (about 17°).
+constexpr double kLostHeadingError = 0.3;
 
 struct LocalizationSample {
   double time_s = 0.0;
@@ -35,6 +38,8 @@ struct LocalizationSummary {
   double max_abs_heading_error_rad = 0.0;
   double lost_share = 0.0;         // share of the samples with position error > kLostPositionError
   double first_lost_time_s = -1.0; // time of the first such sample, −1 when none
+  double heading_lost_share = 0.0;         // share of the samples with |heading error| > kLostHeadingError
+  double first_heading_lost_time_s = -1.0; // time of the first such sample, −1 when none
 };
 
 // Samples are taken at a fixed interval, so shares of samples are shares of time.
