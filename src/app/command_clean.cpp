@@ -30,6 +30,7 @@ struct CleanFlags {
   double px_per_metre = 0.0;  // picture scale; 0 = the plan drawing's default (about 400 px across)
   std::string frames;         // folder for an image sequence of the run
   double frame_interval = 60.0;  // [s] simulated time between frames
+  bool homing_csv = false;       // write homing.csv (every homing result against the truth)
 };
 
 Pose2 ParseDock(const std::string& s) {
@@ -73,6 +74,8 @@ void RegisterCleanCommand(CLI::App& app) {
   cmd->add_option("--frame-interval", clean->frame_interval, "Simulated seconds between frames")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1e6));
+  cmd->add_flag("--homing-csv", clean->homing_csv,
+               "Also write homing.csv: every homing result with the true home angle and compass (several MB)");
   cmd->add_option("--px-per-metre", clean->px_per_metre,
                   "Scale of the pictures in pixels per metre (0 = default, about 400 px across; max 400)")
       ->check(CLI::Range(0.0, 400.0));
@@ -196,6 +199,8 @@ void RegisterCleanCommand(CLI::App& app) {
           .SavePng(dir + "localization.png");
       io::WriteFileAtomic(dir + "localization.csv", eval::LocalizationCsv(r.localization));
     }
+    const eval::HomingAuditSummary homing_audit = eval::SummarizeHomingAudit(r.homing_audit);
+    if (clean->homing_csv) io::WriteFileAtomic(dir + "homing.csv", eval::HomingAuditCsv(r.homing_audit));
 
     double decision_sum = 0.0, decision_max = 0.0, ompl_sum = 0.0;
     int failed_plans = 0;
@@ -245,6 +250,12 @@ void RegisterCleanCommand(CLI::App& app) {
           {"first_heading_lost_time_s", loc.first_heading_lost_time_s}}},
         {"wheel_scale", r.wheel_scale},
         {"homing_gated", r.homing_gated},
+        {"homing_results",
+         {{"calls", r.homing_audit.size()},
+          {"valid", homing_audit.valid},
+          {"median_abs_compass_error_rad", homing_audit.median_abs_compass_error_rad},
+          {"false_compass_share", homing_audit.false_compass_share},
+          {"false_compass_threshold_rad", eval::kFalseCompassError}}},
         {"returned_home", r.returned_home},
         {"edge_pass_m", r.edge_pass.length_m},
         {"edge_pass_end", r.edge_pass.end},
@@ -303,6 +314,11 @@ void RegisterCleanCommand(CLI::App& app) {
     if (loc.first_heading_lost_time_s >= 0.0)
       sum << ", first at " << Fixed(loc.first_heading_lost_time_s / 60.0, 1) << " min";
     sum << " (localization.png)\n";
+    sum << "homing: " << homing_audit.valid << " results, median compass error " << Fixed(homing_audit.median_abs_compass_error_rad, 3)
+        << " rad, " << Fixed(100 * homing_audit.false_compass_share, 1) << " % more than " << Fixed(eval::kFalseCompassError, 1)
+        << " rad off";
+    if (r.homing_gated > 0) sum << "; " << r.homing_gated << " kept out by the filter's compass gate";
+    sum << (clean->homing_csv ? " (homing.csv)\n" : "\n");
     io::WriteFileAtomic(dir + "summary.txt", sum.str());
     std::fputs(sum.str().c_str(), stdout);
   });

@@ -24,7 +24,10 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
       plan, config.cleaner.robot, config.sim, config.dock, seed,
       [&plan, range](const Pose2& pose, Rng& rng) { return world::SimulateRangeScan(plan, pose, range, rng); },
       nullptr);
-  std::unique_ptr<homing::HomingMethod> homing = make_homing(robot.captures(), seed);
+  // The robot side calls the method through the audit, which alone reads the true capture poses.
+  auto audited = std::make_unique<AuditedHoming>(make_homing(robot.captures(), seed), robot.captures());
+  AuditedHoming& audit = *audited;
+  std::unique_ptr<homing::HomingMethod> homing = std::move(audited);
   if (homing->NeedsImages()) {
     if (!renderer) throw std::invalid_argument("RunCleaning: the homing method needs a renderer");
     robot.SetCamera([renderer](const Pose2& pose) { return renderer->Render(pose); });
@@ -140,6 +143,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.final_heading_error_rad = AngleDiff(filter.Estimate().theta, robot.true_pose().theta);
   r.wheel_scale = filter.wheel_scale();
   r.homing_gated = filter.homing_gated();
+  r.homing_audit = audit.records();
   r.nodes = map.size();
   nlohmann::json nodes = nlohmann::json::array();
   for (const topomap::MapNode& n : map.nodes()) {

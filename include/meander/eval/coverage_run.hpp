@@ -13,6 +13,7 @@
 
 #include "meander/eval/coverage.hpp"
 #include "meander/eval/coverage_drawing.hpp"
+#include "meander/eval/homing_audit.hpp"
 #include "meander/eval/localization_trace.hpp"
 #include "meander/eval/motion_breakdown.hpp"
 #include "meander/eval/part_experiment.hpp"
@@ -49,6 +50,7 @@ struct CleaningRunResult {
   std::vector<PathStretch> true_path;       // by mode: part k or transit (-1)
   std::vector<Pose2> estimated_path;
   std::vector<LocalizationSample> localization;  // estimate vs truth every kLocalizationSampleInterval
+  std::vector<HomingAuditRecord> homing_audit;   // every homing result against the true capture poses
   occupancy::OccupancyGrid2D belief_grid;   // the robot's own 2-D occupancy at the end
   std::string occupancy_bt;                 // the octree, OctoMap binary
   std::vector<planner::PartRecord> parts;
