@@ -193,11 +193,16 @@ bool ParticleFilter::CorrectHoming(std::span<const LandmarkMeasurement> measurem
   if (rec == nullptr)
     throw std::out_of_range("ParticleFilter::CorrectHoming: capture step " + std::to_string(capture) + " not in history");
   const double gate = im.options.homing_compass_gate;
-  const double theta_capture = gate > 0.0 ? rec->corrected.Estimate().theta : 0.0;
+  const double near = im.options.home_vector_min_distance;
+  const Pose2 at_capture = gate > 0.0 || near > 0.0 ? rec->corrected.Estimate() : Pose2();
+  const double theta_capture = at_capture.theta;
   HomingCorrection h;
   for (const LandmarkMeasurement& m : measurements) {
     if (!m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) continue;
     if (!std::isfinite(m.measurement.home_angle) || !std::isfinite(m.measurement.compass)) continue;
+    HomingCue cue = m.cue;
+    if (near > 0.0 && cue == HomingCue::kBoth && m.landmark->Estimate().DistanceTo(at_capture) < near)
+      cue = HomingCue::kCompass;
     if (gate > 0.0 && m.cue != HomingCue::kHomeVector) {
       // compass = θ_landmark − θ_current (DESIGN.md §3), predicted at the two clouds' means.
       const double predicted = AngleDiff(m.landmark->Estimate().theta, theta_capture);
@@ -209,7 +214,7 @@ bool ParticleFilter::CorrectHoming(std::span<const LandmarkMeasurement> measurem
       }
       im.gated_in_a_row = 0;
     }
-    h.landmarks.push_back({m.measurement, *m.landmark, m.cue});
+    h.landmarks.push_back({m.measurement, *m.landmark, cue});
   }
   if (h.landmarks.empty()) return false;
   impl_->AddCorrection(Correction{std::move(h), 0.0}, capture);

@@ -285,5 +285,30 @@ TEST(ParticleFilter, CompassGateKeepsAFalseCompassOutUntilTheRelease) {
   EXPECT_EQ(f.homing_gated(), 0);
 }
 
+// home_vector_min_distance: against a landmark 5 cm away only the compass is used, so a home
+// angle a quarter turn off moves the cloud without the option and not at all with it.
+TEST(ParticleFilter, ANearLandmarkGivesTheCompassOnly) {
+  std::vector<Particle> grid;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) grid.push_back({0.95 + 0.01 * i, 0.95 + 0.01 * j, 0.0, 0.01});
+  const Pose2 landmark_pose{1.05, 1.0, 0.0};
+  const ParticleCloud landmark = LandmarkAt(landmark_pose, 100);
+  homing::HomingMeasurement m = Perfect({1.0, 1.0, 0.0}, landmark_pose);
+  m.home_angle = kPi / 2;  // truly due east (0); min-warping at 5 cm says north
+  const LandmarkMeasurement lm{m, &landmark, HomingCue::kBoth};
+  auto after = [&](double min_distance) {
+    ParticleFilterOptions o;
+    o.home_vector_min_distance = min_distance;
+    ParticleFilter f(o, kGeometry, {1.0, 1.0, 0.0}, Rng(3));
+    f.SetCloud(ParticleCloud(grid));
+    const Pose2 before = f.Estimate();
+    EXPECT_TRUE(f.CorrectHoming(std::span(&lm, 1), f.step()));
+    return f.Estimate().DistanceTo(before);
+  };
+  EXPECT_GT(after(0.0), 0.01);        // the home angle pulled the cloud toward x = 1.05, y < 1
+  EXPECT_NEAR(after(0.15), 0.0, 1e-12);  // compass only: equal headings, equal weights, no move
+  EXPECT_GT(after(0.04), 0.01);       // 5 cm is beyond a 4 cm threshold: both cues again
+}
+
 }  // namespace
 }  // namespace meander::localization

@@ -36,6 +36,14 @@ struct ParticleFilterOptions {
   // ... but after this many gated measurements in a row the next one is applied whatever its
   // compass: a heading that really is off by more than the gate is not locked out for good.
   int homing_gate_release = 20;
+  // [m] A landmark nearer than this (between the means of the current and the landmark cloud)
+  // gives the compass only, not the home vector (not in the paper, whose lanes keep landmarks
+  // 0.3 m away): the direction toward a view taken a few centimetres away is what min-warping
+  // gets worst. In family-apartment runs 21-31 % of its home angles under 0.1 m were more than
+  // 0.5 rad off, against 0-3 % at 0.2-0.5 m, where the filter's σ_H = 0.1 is about right
+  // (homing.csv, docs/RESULTS.md session 11). Transits and sweeps home against such nodes.
+  // 0: always both.
+  double home_vector_min_distance = 0.0;
   // Range correction against the robot's own occupancy map (map_range_correction.hpp; not in the
   // paper): σ of a beam end point's distance to the map's nearest obstacle, the share of readings
   // the map does not explain, and the gate beyond which a reading at the mean sees something new.
@@ -70,6 +78,7 @@ struct ParticleFilterOptions {
     v("homing_outlier", homing_outlier, -1.0, 0.5, "share of homing results taken as outliers, uniform over their angles (-1: the homing method's, min-warping 0.05, noise model 0; 0: the paper's eq. 6)");
     v("homing_compass_gate", homing_compass_gate, 0.0, 3.15, "a homing measurement whose compass is further than this from the predicted one is not applied [rad] (0: no gate)");
     v("homing_gate_release", homing_gate_release, 1, 100000, "gated homing measurements in a row after which the next one is applied anyway (20)");
+    v("home_vector_min_distance", home_vector_min_distance, 0.0, 10.0, "a landmark nearer than this gives the compass only, not the home vector [m] (0: always both)");
     v("sigma_map", sigma_map, 1e-3, 1.0, "map range correction: sigma of a beam end point's distance to the map's nearest obstacle [m] (0.05)");
     v("map_outlier", map_outlier, 1e-6, 0.99, "map range correction: share of readings the map does not explain (0.2)");
     v("map_gate", map_gate, 0.0, 10.0, "map range correction: a reading ending farther than this from the map at the mean pose is skipped [m] (0.25)");
