@@ -32,6 +32,7 @@ homing::HomingMeasurement AuditedHoming::Home(const homing::View& snapshot, cons
   r.predicted = prediction.has_value();
   if (prediction) r.predicted_compass = prediction->compass;
   r.match_value = m.match_value;
+  r.match_ratio = m.match_ratio;
   records_.push_back(r);
   return m;
 }
@@ -39,14 +40,14 @@ homing::HomingMeasurement AuditedHoming::Home(const homing::View& snapshot, cons
 std::string HomingAuditCsv(const std::vector<HomingAuditRecord>& records) {
   std::string out =
       "time_s,distance_m,valid,home_angle,compass,true_home_angle,true_compass,compass_error,home_error,"
-      "predicted_compass,match_value\n";
+      "predicted_compass,match_value,match_ratio\n";
   char line[256], predicted[32];
   for (const HomingAuditRecord& r : records) {
     predicted[0] = '\0';
     if (r.predicted) std::snprintf(predicted, sizeof predicted, "%.4f", r.predicted_compass);
-    std::snprintf(line, sizeof line, "%.1f,%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%.6g\n", r.time_s, r.distance_m,
+    std::snprintf(line, sizeof line, "%.1f,%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%.6g,%.4f\n", r.time_s, r.distance_m,
                   int(r.valid), r.home_angle, r.compass, r.true_home_angle, r.true_compass, r.CompassError(),
-                  r.HomeError(), predicted, r.match_value);
+                  r.HomeError(), predicted, r.match_value, r.match_ratio);
     out += line;
   }
   return out;

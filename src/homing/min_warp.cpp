@@ -214,9 +214,11 @@ MinWarpResult MinWarp(const ScalePlaneStack& stack, const MinWarpOptions& option
   res.table.assign(size_t(g.steps_alpha) * g.steps_psi, std::numeric_limits<double>::quiet_NaN());
   int64_t best = std::numeric_limits<int64_t>::max();
   int best_pi = 0, best_ai = 0;
+  double total = 0.0;
   for (int pi = 0; pi < win.psi_count; ++pi) {
     for (int ai = 0; ai < win.alpha_count; ++ai) {
       const int64_t v = sums[size_t(pi) * win.alpha_count + ai];
+      total += double(v);
       const int p = (win.psi_first + pi) % g.steps_psi, k = (win.alpha_first + ai) % g.steps_alpha;
       res.table[size_t(p) * g.steps_alpha + k] = v * stack.j2_per_unit();
       if (v < best) {
@@ -230,6 +232,8 @@ MinWarpResult MinWarp(const ScalePlaneStack& stack, const MinWarpOptions& option
   res.alpha_index = (win.alpha_first + best_ai) % g.steps_alpha;
   res.best_sum = best;
   res.match_value = best * stack.j2_per_unit();
+  const double mean = total / double(size_t(win.psi_count) * win.alpha_count);
+  res.match_ratio = mean > 0.0 ? double(best) / mean : 1.0;
   double da = 0.0, dp = 0.0;
   if (options.subpixel) {
     auto at = [&](int pi, int ai) { return double(sums[size_t(pi) * win.alpha_count + ai]); };
@@ -251,6 +255,7 @@ HomingMeasurement ToMeasurement(const MinWarpResult& result) {
   m.home_angle = WrapAngle(result.alpha - result.psi + kPi);
   m.compass = WrapAngle(-result.psi);
   m.match_value = result.match_value;
+  m.match_ratio = result.match_ratio;
   return m;
 }
 
@@ -266,6 +271,7 @@ HomingMeasurement SearchMeasurement(const ScalePlaneStack& stack, const MinWarpO
   const MinWarpResult r = MinWarp(stack, options, window);
   HomingMeasurement m = ToMeasurement(r);
   if (options.reject_window_edge && OnWindowEdge(r, window)) m.valid = false;
+  if (options.max_match_ratio > 0.0 && r.match_ratio > options.max_match_ratio) m.valid = false;
   return m;
 }
 
@@ -288,6 +294,7 @@ HomingMeasurement CombineExchanged(const HomingMeasurement& forward, const Homin
   r.home_angle = WrapAngle(forward.home_angle + 0.5 * AngleDiff(backward.home_angle, forward.home_angle));
   r.compass = WrapAngle(forward.compass + 0.5 * AngleDiff(backward.compass, forward.compass));
   r.match_value = 0.5 * (forward.match_value + backward.match_value);
+  r.match_ratio = 0.5 * (forward.match_ratio + backward.match_ratio);
   return r;
 }
 

@@ -58,6 +58,25 @@ TEST(MinWarp, KnownGeometrySigns) {
   EXPECT_NEAR(m2.compass, 0.0, 0.05);
 }
 
+// The match ratio (best / mean match sum) tells a view of the same place from one of another:
+// the same room 0.3 m on stands out far more than a room with other walls; max_match_ratio
+// between the two keeps the first and rejects the second.
+TEST(MinWarp, MatchRatioTellsTheSamePlaceFromAnother) {
+  const CircularRoom room(2.0, 7), other(2.0, 99);
+  const Pose2 s(0.0, 0.0, 0.0), c(0.3, 0.0, 0.4);
+  MinWarpOptions o;
+  const HomingMeasurement same = MinWarpHome(room.Render(s, 360, 30), room.Render(c, 360, 30), o, std::nullopt);
+  const HomingMeasurement elsewhere = MinWarpHome(room.Render(s, 360, 30), other.Render(c, 360, 30), o, std::nullopt);
+  ASSERT_TRUE(same.valid);
+  ASSERT_TRUE(elsewhere.valid);
+  EXPECT_GT(same.match_ratio, 0.0);
+  EXPECT_LT(same.match_ratio, elsewhere.match_ratio);
+  EXPECT_LE(elsewhere.match_ratio, 1.0);
+  o.max_match_ratio = 0.5 * (same.match_ratio + elsewhere.match_ratio);
+  EXPECT_TRUE(MinWarpHome(room.Render(s, 360, 30), room.Render(c, 360, 30), o, std::nullopt).valid);
+  EXPECT_FALSE(MinWarpHome(room.Render(s, 360, 30), other.Render(c, 360, 30), o, std::nullopt).valid);
+}
+
 TEST(MinWarp, AccurateOnSeededPairs) {
   const CircularRoom room(2.5, 11);
   MinWarpOptions o;

@@ -25,6 +25,7 @@ struct HomingAuditRecord {
   bool predicted = false;       // the robot passed a prediction (its own estimates)
   double predicted_compass = 0.0;
   double match_value = 0.0;
+  double match_ratio = 0.0;
 
   double CompassError() const;  // measured − true, wrapped [rad]
   double HomeError() const;     // measured − true, wrapped [rad]

@@ -30,6 +30,7 @@ struct HomingMeasurement {
   double home_angle = 0.0;   // [rad]
   double compass = 0.0;      // [rad]
   double match_value = 0.0;  // method-specific quality (min-warping: the best match sum)
+  double match_ratio = 0.0;  // min-warping: best / mean match sum over its search (lower: more distinct); 0 otherwise
 };
 
 // Predicted (home_angle, compass) from the two pose estimates, for methods that limit their

@@ -43,6 +43,9 @@ struct MinWarpResult {
   double alpha = 0.0, psi = 0.0;       // [rad] in [0, 2π), refined below the step when options.subpixel
   int64_t best_sum = 0;                // sum of the column minima in table units
   double match_value = 0.0;            // best_sum in J² units (pixel values², eq. 2)
+  // best_sum / the mean sum over the searched hypotheses, in (0, 1]: how much the best match
+  // stands out, independent of the image's contrast and width (1 when nothing stands out).
+  double match_ratio = 1.0;
   // Match values [J² units] of every hypothesis, psi-major: table[psi_index * steps_alpha +
   // alpha_index]; NaN where not searched.
   int steps_alpha = 0, steps_psi = 0;

@@ -46,6 +46,10 @@ struct MinWarpOptions {
   // pairs (docs/RESULTS.md, issue 4): 13 of 300 apartment pairs failed; along apartment walls
   // 16 % of the compass values are beyond 0.3 rad.
   double outlier_rate = 0.05;
+  // A result whose match ratio (best sum / mean sum over the searched hypotheses, MinWarpResult)
+  // is above this is no measurement: a best match hardly better than the average one is a view
+  // that matches nothing in particular (taken too far away, or under furniture). 0: no limit.
+  double max_match_ratio = 0.0;
 
   template <class V>
   void Visit(V& v) {
@@ -59,6 +63,7 @@ struct MinWarpOptions {
     v("window_half_width", window_half_width, 0.01, 3.15, "half width of the predicted search window [rad] (§2: π/4)");
     v("elevation_model", elevation_model, {"linear", "tangent"}, "vertical magnification: row index (§2) or elevation tangent");
     v("exchange", exchange, {"off", "better", "average"}, "refinement: also search with the images exchanged");
+    v("max_match_ratio", max_match_ratio, 0.0, 1.0, "a result with best / mean match sum above this is no measurement (0: no limit)");
     v("reject_window_edge", reject_window_edge, "a best ψ on the edge of the predicted window is no measurement");
     v("subpixel", subpixel, "refinement: parabolic interpolation of the best (α, ψ) between steps");
     v("implementation", implementation, {"fast", "portable", "reference"}, "search code: fast (SIMD), portable, reference");
