@@ -65,6 +65,7 @@ TEST(MinWarp, MatchRatioTellsTheSamePlaceFromAnother) {
   const CircularRoom room(2.0, 7), other(2.0, 99);
   const Pose2 s(0.0, 0.0, 0.0), c(0.3, 0.0, 0.4);
   MinWarpOptions o;
+  o.max_match_ratio = 0.0;  // no limit: every result is returned with its ratio
   const HomingMeasurement same = MinWarpHome(room.Render(s, 360, 30), room.Render(c, 360, 30), o, std::nullopt);
   const HomingMeasurement elsewhere = MinWarpHome(room.Render(s, 360, 30), other.Render(c, 360, 30), o, std::nullopt);
   ASSERT_TRUE(same.valid);
@@ -179,13 +180,18 @@ TEST(MinWarp, ABestOrientationOnTheWindowEdgeIsNoMeasurement) {
   const Panorama vs = room.Render(s, 360, 30), vc = room.Render(c, 360, 30);
   const HomingPrediction truth{CircularRoom::TrueHomeAngle(s, c), CircularRoom::TrueCompass(s, c)};
   MinWarpOptions o;
+  // The default match-ratio limit rejects the wrong edge result by itself; the window-edge rule
+  // is looked at alone.
+  EXPECT_FALSE(MinWarpHome(vs, vc, o, HomingPrediction{truth.home_angle, truth.compass + 1.2}).valid);
+  EXPECT_TRUE(MinWarpHome(vs, vc, o, HomingPrediction{truth.home_angle, truth.compass + 0.3}).valid);
+  o.max_match_ratio = 0.0;
   const ScalePlaneStack st = BuildScalePlanes(vs, vc, o);
   const HomingPrediction far{truth.home_angle, truth.compass + 1.2}, near{truth.home_angle, truth.compass + 0.3};
   const SearchWindow wf = MakeSearchWindow(o, far), wn = MakeSearchWindow(o, near);
   EXPECT_TRUE(OnWindowEdge(MinWarp(st, o, wf), wf));
   EXPECT_FALSE(OnWindowEdge(MinWarp(st, o, wn), wn));
   EXPECT_FALSE(OnWindowEdge(MinWarp(st, o, FullSearchWindow(o)), FullSearchWindow(o)));  // no edge
-  // Off by default (the paper's method): the edge result is returned, and it is wrong.
+  // The rule is off by default (the paper's method): the edge result is returned, and it is wrong.
   const HomingMeasurement kept = MinWarpHome(vs, vc, o, far);
   ASSERT_TRUE(kept.valid);
   EXPECT_GT(std::abs(AngleDiff(kept.compass, truth.compass)), 0.3);

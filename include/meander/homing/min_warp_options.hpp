@@ -48,8 +48,12 @@ struct MinWarpOptions {
   double outlier_rate = 0.05;
   // A result whose match ratio (best sum / mean sum over the searched hypotheses, MinWarpResult)
   // is above this is no measurement: a best match hardly better than the average one is a view
-  // that matches nothing in particular (taken too far away, or under furniture). 0: no limit.
-  double max_match_ratio = 0.0;
+  // that matches nothing in particular (taken too far away, or under furniture). Not in the
+  // paper. In whole family-apartment runs (homing audit, docs/RESULTS.md session 11), 0.8 kept
+  // 70 % of the results and dropped 98 % of the compasses more than 0.3 rad off; over 10 seeds
+  // min-warping runs went from 83.9 to 85.1 % coverage there (docked 3 -> 6) and from 87.2 to
+  // 88.8 % in apartment_a (7 -> 8). 0: no limit.
+  double max_match_ratio = 0.8;
 
   template <class V>
   void Visit(V& v) {
@@ -63,7 +67,7 @@ struct MinWarpOptions {
     v("window_half_width", window_half_width, 0.01, 3.15, "half width of the predicted search window [rad] (§2: π/4)");
     v("elevation_model", elevation_model, {"linear", "tangent"}, "vertical magnification: row index (§2) or elevation tangent");
     v("exchange", exchange, {"off", "better", "average"}, "refinement: also search with the images exchanged");
-    v("max_match_ratio", max_match_ratio, 0.0, 1.0, "a result with best / mean match sum above this is no measurement (0: no limit)");
+    v("max_match_ratio", max_match_ratio, 0.0, 1.0, "a result with best / mean match sum above this is no measurement (0.8; 0: no limit)");
     v("reject_window_edge", reject_window_edge, "a best ψ on the edge of the predicted window is no measurement");
     v("subpixel", subpixel, "refinement: parabolic interpolation of the best (α, ψ) between steps");
     v("implementation", implementation, {"fast", "portable", "reference"}, "search code: fast (SIMD), portable, reference");
