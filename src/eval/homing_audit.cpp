@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "meander/core/angles.hpp"
+#include "meander/sim/noise_model_homing.hpp"
 
 namespace meander::eval {
 
@@ -26,9 +27,9 @@ homing::HomingMeasurement AuditedHoming::Home(const homing::View& snapshot, cons
   r.valid = m.valid;
   r.home_angle = m.home_angle;
   r.compass = m.compass;
-  // DESIGN.md §3: home angle = direction current -> snapshot in the current frame.
-  r.true_home_angle = r.distance_m > 0.0 ? WrapAngle(std::atan2(s.y - c.y, s.x - c.x) - c.theta) : 0.0;
-  r.true_compass = AngleDiff(s.theta, c.theta);
+  const homing::HomingMeasurement truth = sim::TrueHoming(s, c);
+  r.true_home_angle = truth.home_angle;
+  r.true_compass = truth.compass;
   r.predicted = prediction.has_value();
   if (prediction) r.predicted_compass = prediction->compass;
   r.match_value = m.match_value;

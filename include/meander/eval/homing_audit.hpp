@@ -20,7 +20,7 @@ struct HomingAuditRecord {
   bool valid = false;           // the method returned a result
   double home_angle = 0.0;      // measured [rad]
   double compass = 0.0;         // measured [rad]
-  double true_home_angle = 0.0; // from the true capture poses [rad] (0 when distance is 0)
+  double true_home_angle = 0.0; // from the true capture poses (sim::TrueHoming) [rad]
   double true_compass = 0.0;    // [rad]
   bool predicted = false;       // the robot passed a prediction (its own estimates)
   double predicted_compass = 0.0;
