@@ -613,6 +613,10 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     view.checker = &cand_checker;
     view.cleaned = cleaned_.get();
     view.parts = PlannerParts();
+    view.cleaned_stop.lookahead = config_.part.cleaned_lookahead;
+    view.cleaned_stop.strip = config_.part.cleaned_strip;
+    view.cleaned_stop.share = config_.part.cleaned_stop_share;
+    view.cleaned_stop.min_lane = 2 * config_.part.node_distance;
     std::vector<uint8_t> deferred;
     if (config_.cleaner.edge_pass && config_.cleaner.edge_defer_band > 0.0) {
       deferred = EdgePassBand(grid, config_.cleaner.edge_defer_band);

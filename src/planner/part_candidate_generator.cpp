@@ -13,6 +13,10 @@ namespace {
 
 using occupancy::CellState;
 
+// [m] spacing of the cleaned-floor checks along predicted lanes (the part checks every cycle,
+// about 1 cm; half a node distance keeps a decision's cost bounded).
+constexpr double kStopStep = 0.05;
+
 Eigen::Vector2d Left(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
 
 // Clearance from OCCUPIED cells only: where a predicted lane may run (unknown space is allowed
@@ -98,6 +102,13 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
   const PermissiveClearance permissive(belief);
   auto may_drive = [&](const Eigen::Vector2d& p) { return permissive.At(p) >= radius + o.lane_margin; };
   const double step = 0.5 * g.resolution;
+  const PlanningView::CleanedStop& stop = view.cleaned_stop;
+  const bool stops = o.predict_cleaned_stops && stop.share > 0.0;
+  // MeanderPart::AheadCleaned at body position p heading dir.
+  auto ahead_cleaned = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& dir) {
+    const Eigen::Vector2d a = p + 0.05 * dir;
+    return view.cleaned->CleanedShare(a, a + stop.lookahead * dir, stop.strip) >= stop.share;
+  };
 
   std::vector<PartCandidate> out;
   std::vector<BorderGroup> groups;
@@ -322,6 +333,13 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
       t_lo -= std::max(o.border_tolerance, o.first_lane_overrun);
       t_hi += std::max(o.border_tolerance, o.first_lane_overrun);
       auto at = [&](double off, double t) -> Eigen::Vector2d { return off * ow + t * d; };
+      // From t0 toward t1 on the line at offset off, to where the strip ahead is cleaned.
+      auto RunUntilCleaned = [&](double off, double t0, double t1) {
+        const double sgn = t1 >= t0 ? 1.0 : -1.0;
+        double t = t0;
+        while (sgn * (t1 - t) > 1e-9 && !ahead_cleaned(at(off, t), sgn * d)) t += sgn * std::min(kStopStep, std::abs(t1 - t));
+        return t;
+      };
       double known_lo = -std::numeric_limits<double>::infinity(), known_hi = -known_lo;  // free-floor groups
       if (grp.doorway) {
         c = grp.offset;
@@ -413,10 +431,21 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
           }
           std::sort(border.begin(), border.end());
           for (const auto& b : border) cand.border_node_ids.push_back(b.second);
-          // Predict the part: lane k+1 starts at lane k's end and runs back, never past lane k's start.
+          // Predict the part: lane k+1 starts at lane k's end and runs back, never past lane k's
+          // start; every lane ends where the part's own would at cleaned floor.
           double ls = t_start, le = t_end;
+          if (stops) {
+            // The first lane drives over the cleaned floor at its start (the cleaner's
+            // first_lane_cleaned_skip) and ends at the next cleaned floor after it.
+            const double sgn = t_end >= t_start ? 1.0 : -1.0;
+            double skip = t_start;
+            while (sgn * (t_end - skip) > 1e-9 && ahead_cleaned(at(c, skip), sgn * d))
+              skip += sgn * std::min(kStopStep, std::abs(t_end - skip));
+            le = RunUntilCleaned(c, skip, t_end);
+          }
           cand.predicted_lanes.push_back({at(c, ls), at(c, le)});
-          for (int k = 1; k < o.max_predicted_lanes; ++k) {
+          const bool first_lane_short = stops && std::abs(le - ls) < stop.min_lane - 1e-9;
+          for (int k = 1; k < o.max_predicted_lanes && !first_lane_short; ++k) {
             const double off = c + k * o.lane_distance;
             // The lane switch at the end of lane k-1 must be drivable.
             bool switch_ok = true;
@@ -427,6 +456,10 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
             double t = le;
             while ((sgn < 0 ? t - step >= ls - 1e-9 : t + step <= ls + 1e-9) && may_drive(at(off, t + sgn * step)))
               t += sgn * step;
+            if (stops) {
+              t = RunUntilCleaned(off, le, t);
+              if (std::abs(t - le) < stop.min_lane - 1e-9) break;  // the part ends there
+            }
             if (std::abs(t - le) < o.min_lane_length - 1e-9) break;
             const double new_s = le, new_e = t;
             ls = new_s;

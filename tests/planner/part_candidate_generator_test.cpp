@@ -74,6 +74,39 @@ Scene RoomWithOnePart() {
   return s;
 }
 
+// A lane cleaned across the floor beyond the part's last lane (x = 3, y 2.4 .. 3.9): a part that
+// starts beyond the last lane runs into it.
+TEST(PartCandidateGenerator, PredictedLanesEndAtCleanedFloorWhereThePartsWould) {
+  Scene s = RoomWithOnePart();
+  for (int i = 0; i <= 150; ++i) s.cleaned->AddPose({3.0, 2.4 + 0.01 * i, kPi / 2});
+  s.cleaned->Break();
+  s.view.cleaned_stop.share = 0.8;  // MeanderPartOptions' defaults: 0.3 m ahead, 0.15 m wide
+  PartCandidateOptions o = NoWallCandidates();
+  o.frontier_candidates = false;
+  auto beyond_eastward = [&](const PartCandidateOptions& opts) {
+    for (const PartCandidate& c : PartCandidateGenerator(opts).Generate(s.view))
+      if (c.border == BorderKind::kBeyondLastLane && std::cos(c.start.theta) > 0.5) return c;
+    ADD_FAILURE() << "no candidate beyond the last lane, driven +x";
+    return PartCandidate{};
+  };
+  o.predict_cleaned_stops = false;
+  const PartCandidate runs_on = beyond_eastward(o);
+  o.predict_cleaned_stops = true;
+  const PartCandidate stops = beyond_eastward(o);
+  ASSERT_FALSE(runs_on.predicted_lanes.empty());
+  ASSERT_FALSE(stops.predicted_lanes.empty());
+  // Without the rule the first lane runs over the cleaned lane to the border's end (x 4.65).
+  EXPECT_GT(runs_on.predicted_lanes[0].second.x(), 4.5);
+  // With it, it ends where 80 % of the strip 0.05-0.35 m ahead is cleaned: the strip reaches the
+  // cleaned band (x >= 2.85) at about x = 2.5 + 0.06.
+  EXPECT_LT(stops.predicted_lanes[0].second.x(), 2.85 - 0.05);
+  EXPECT_GT(stops.predicted_lanes[0].second.x(), 2.85 - 0.4);
+  // Every later lane ends before the cleaned band too, and the gain is what lies before it.
+  for (const auto& [a, b] : stops.predicted_lanes) EXPECT_LT(std::max(a.x(), b.x()), 2.85) << a.transpose();
+  EXPECT_LT(stops.gain_m2, runs_on.gain_m2 - 1.0);
+  EXPECT_GT(stops.gain_m2, 0.5);
+}
+
 TEST(PartCandidateGenerator, RoomWithOneCleanedPartYieldsACandidateAlongEachUncleanedBorder) {
   const Scene s = RoomWithOnePart();
   PartCandidateOptions o;

@@ -49,7 +49,12 @@ struct PartCandidateOptions {
   // First lanes along walls seen occupied, the body within wall_gap of them (beyond lane_margin).
   bool wall_candidates = true;
   double wall_gap = 0.06;  // [m]
-
+  // The predicted lanes end where the part's own lanes would, at cleaned floor
+  // (PlanningView::cleaned_stop). Off: they run on over cleaned floor to the previous lane's end.
+  // Measured with perfect localisation, seeds 1-3 (docs/RESULTS.md, session 12): 12 % fewer
+  // parts in the studio and family apartment, 8-12 % shorter paths there, but family coverage
+  // 88.3 -> 87.3 % and apartment_a's path 25 % longer. Off.
+  bool predict_cleaned_stops = false;
 
   template <class V>
   void Visit(V& v) {
@@ -67,6 +72,7 @@ struct PartCandidateOptions {
     v("max_doorway_lane", max_doorway_lane, 0.3, 50.0, "longest first lane started straight away from a node, e.g. through a door [m] (3)");
     v("wall_candidates", wall_candidates, "also first lanes along walls of the belief map, close to them (on)");
     v("wall_gap", wall_gap, 0.0, 1.0, "a wall candidate's body is within this of the wall, beyond lane_margin [m] (0.06)");
+    v("predict_cleaned_stops", predict_cleaned_stops, "predicted lanes end at cleaned floor where the part's lanes will (off)");
     v("free_floor_spacing", free_floor_spacing, 0.05, 5.0, "lattice spacing of free-floor candidate seeds [m] (0.3)");
   }
 };
@@ -80,6 +86,17 @@ struct PlanningView {
   // Cells of *belief's grid left to a later stage (non-zero: the band along obstacles that the
   // edge pass will clean): no gain for a part. nullptr: none.
   const std::vector<uint8_t>* deferred = nullptr;
+  // How a part's lane ends at floor already cleaned (meander::MeanderPartOptions::cleaned_*): a
+  // lane ends where at least `share` of the strip `lookahead` ahead of the body, `strip` wide, is
+  // cleaned, and a lane that ends before two map nodes ends the part. The prediction ends its
+  // lanes the same way, so that a border whose lanes would soon run into cleaned floor is not
+  // taken for the floor behind it. share <= 0: lanes never end at cleaned floor.
+  struct CleanedStop {
+    double lookahead = 0.3;  // [m]
+    double strip = 0.15;     // [m]
+    double share = 0.0;
+    double min_lane = 0.2;   // [m] a later lane shorter than this ends the part (two map nodes)
+  } cleaned_stop;
 };
 
 class PartCandidateGenerator {
