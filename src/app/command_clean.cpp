@@ -98,6 +98,7 @@ void RegisterCleanCommand(CLI::App& app) {
     c.cleaner.follower = config.follower;
     c.cleaner.sweep = config.sweep;
     c.cleaner.wall_follower = config.wall_follower;
+    c.cleaner.relocalization = config.relocalization;
     c.cleaner.wheel_calibration = config.wheel_calibration;
     c.cleaner.cleaner = config.cleaner;
     c.sim = config.sim;
@@ -260,6 +261,8 @@ void RegisterCleanCommand(CLI::App& app) {
         {"edge_pass_m", r.edge_pass.length_m},
         {"edge_pass_end", r.edge_pass.end},
         {"edge_pass_bumps", r.edge_pass.bumps},
+        {"relocalization_searches", r.relocalization_searches},
+        {"relocalizations", r.relocalizations},
         {"collisions", r.collisions},
         {"planner_decisions", r.decisions.size()},
         {"planner_decision_mean_s", r.decisions.empty() ? 0.0 : decision_sum / double(r.decisions.size())},
@@ -301,6 +304,9 @@ void RegisterCleanCommand(CLI::App& app) {
     sum << "\n";
     sum << "edge pass along the walls: " << Fixed(r.edge_pass.length_m, 1) << " m, " << r.edge_pass.bumps
         << " bumps, ended: " << r.edge_pass.end << "\n";
+    if (r.relocalization_searches > 0)
+      sum << "relocalization: " << r.relocalization_searches << " whole-map searches, " << r.relocalizations
+          << " moved the estimate\n";
     sum << (r.returned_home ? "returned to the dock by its own estimate" : "did NOT manage to return to the dock")
         << "; truly " << Fixed(r.dock_error_m, 3) << " m from it; " << r.collisions << " collisions\n";
     sum << "final estimate: " << Fixed(r.final_position_error_m, 3) << " m and " << Fixed(r.final_heading_error_rad, 3)

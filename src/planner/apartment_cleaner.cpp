@@ -63,6 +63,7 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   config_.part.max_snapshots = config.cleaner.lane_snapshots;
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
+  homing_validity_ = HomingValidityWindow(config.relocalization.window);
   time_limit_ = config.cleaner.max_sim_time;
   if (config.cleaner.calibrate_wheels) filter_.EnableWheelCalibration(config.wheel_calibration);
   // Sweeps and the way back are followed closely (they hug walls, lead between chair legs).
@@ -256,6 +257,7 @@ bool ApartmentCleaner::Follow(const std::vector<Eigen::Vector2d>& path, std::opt
 }
 
 void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* since_correction) {
+  way_travelled_ += moved;
   *since_scan += moved;
   *since_correction += moved;
   since_field_ += moved;
@@ -279,6 +281,7 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
         const topomap::MapNode& lm = map_.node(id);
         const homing::HomingPrediction predicted = Predict(lm.estimate, est);
         ms.push_back({homing_.Home(lm.view, view, predicted), &lm.cloud, localization::HomingCue::kBoth});
+        homing_validity_.Add(way_travelled_, ms.back().measurement.valid);
         if (ms.back().measurement.valid) {
           // How far the compass disagrees with the estimate: small while the estimate and the
           // map agree, large when the robot has lost its place in its own map. Clipped at 0.5 rad
@@ -290,7 +293,25 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
       }
       if (config_.cleaner.edge_homing || status_.mode != CleanerMode::kEdge) filter_.CorrectHoming(ms, filter_.step());
     }
+    MaybeRelocalize();
   }
+}
+
+void ApartmentCleaner::MaybeRelocalize() {
+  const RelocalizationOptions& o = config_.relocalization;
+  if (!o.enabled || way_travelled_ - last_search_at_ < o.search_spacing) return;
+  const std::optional<double> share = homing_validity_.ValidShare(way_travelled_, o.min_attempts);
+  if (!share || *share >= o.lost_valid_share) return;
+  last_search_at_ = way_travelled_;
+  ++relocalization_searches_;
+  const homing::View view = robot_.CaptureView();
+  const std::vector<PlaceMatch> matches = MatchPlaces(map_, homing_, view, SpacedNodes(map_, o.node_spacing));
+  const Pose2 est = filter_.Estimate();
+  const std::optional<Pose2> pose = RelocalizedPose(map_, matches, est, o);
+  if (!pose) return;
+  ++relocalizations_;
+  filter_.SetCloud(CloudAround(*pose, filter_.cloud().size(), o, rng_));
+  homing_validity_.Clear();
 }
 
 void ApartmentCleaner::CorrectAgainstMap(const RangeScan& scan) {

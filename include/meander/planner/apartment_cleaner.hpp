@@ -34,6 +34,7 @@
 #include "meander/planner/part_objective.hpp"
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/path_follower.hpp"
+#include "meander/planner/relocalization.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/transit_planner.hpp"
 #include "meander/planner/wall_follower.hpp"
@@ -288,6 +289,7 @@ struct ApartmentCleanerConfig {
   LeftoverSweepOptions sweep;
   WallFollowerOptions wall_follower;
   localization::WheelCalibrationOptions wheel_calibration;
+  RelocalizationOptions relocalization;
   ApartmentCleanerOptions cleaner;
 };
 
@@ -386,6 +388,9 @@ class ApartmentCleaner {
   bool returned_home() const { return returned_home_; }
   int transit_bumps() const { return transit_bumps_; }
   const EdgePassRecord& edge_pass() const { return edge_pass_; }
+  // Whole-map place searches run on the way (RelocalizationOptions), and how many moved the cloud.
+  int relocalization_searches() const { return relocalization_searches_; }
+  int relocalizations() const { return relocalizations_; }
   const CleanerStatus& status() const { return status_; }
 
  private:
@@ -491,6 +496,12 @@ class ApartmentCleaner {
   double since_field_ = 0.0, since_map_correction_ = 0.0;  // [m] travel on the way
   size_t field_parts_ = 0;  // parts run when field_ was built
   double compass_disagreement_ = 0.0;  // [rad] running mean |measured - predicted compass| on the way
+  // Relocalization: the homing results on the way, the travel so far, where the last search was.
+  void MaybeRelocalize();
+  HomingValidityWindow homing_validity_{2.0};
+  double way_travelled_ = 0.0;                 // [m] on transits, sweeps and the edge pass
+  double last_search_at_ = -1e9;               // [m] way_travelled_ at the last search
+  int relocalization_searches_ = 0, relocalizations_ = 0;
   EdgePassRecord edge_pass_;
   bool bumped_ = false;  // the last motion ended at the bumper
   CleanerStatus status_;
