@@ -57,10 +57,14 @@ localization::ParticleCloud CloudAround(const Pose2& pose, int num_particles, co
   return localization::ParticleCloud(std::move(ps));
 }
 
-void HomingValidityWindow::Add(double travelled, bool valid) { results_.push_back({travelled, valid}); }
+void HomingValidityWindow::Add(double travelled, bool valid) {
+  results_.push_back({travelled, valid});
+  last_result_ = travelled;
+}
 
 std::optional<double> HomingValidityWindow::ValidShare(double travelled, int min_attempts) {
   while (!results_.empty() && results_.front().first < travelled - window_) results_.pop_front();
+  if (results_.empty() && last_result_ && travelled - *last_result_ >= window_) return 0.0;
   if (int(results_.size()) < min_attempts) return std::nullopt;
   int valid = 0;
   for (const auto& r : results_) valid += r.second;

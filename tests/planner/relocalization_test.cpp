@@ -84,6 +84,10 @@ TEST(Relocalization, ValidityWindowForgetsOldResultsAndNeedsEnoughOfThem) {
   EXPECT_DOUBLE_EQ(*w.ValidShare(1.0, 10), 1.0);
   for (int i = 0; i < 10; ++i) w.Add(2.5 + 0.1 * i, false);
   EXPECT_DOUBLE_EQ(*w.ValidShare(3.5, 5), 0.0) << "the valid results are more than 2 m back";
+  // No result at all for 2 m after the last: no node near the estimate any more, none valid.
+  EXPECT_FALSE(w.ValidShare(4.0, 11).has_value()) << "too few results, the last 0.6 m back";
+  EXPECT_DOUBLE_EQ(*w.ValidShare(5.5, 11), 0.0);
+  EXPECT_FALSE(HomingValidityWindow(2.0).ValidShare(10.0, 1).has_value()) << "never any result";
 }
 
 TEST(Relocalization, CloudAroundHasTheSpreadAsked) {

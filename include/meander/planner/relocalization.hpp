@@ -80,18 +80,20 @@ localization::ParticleCloud CloudAround(const Pose2& pose, int num_particles, co
                                         Rng& rng);
 
 // The symptom: the share of homing results that were measurements over the last `window` of
-// travel.
+// travel. No result at all over the window, after there were some, counts as none valid: the
+// estimate has left the map, no node is near it any more.
 class HomingValidityWindow {
  public:
   explicit HomingValidityWindow(double window) : window_(window) {}
   void Add(double travelled, bool valid);
-  // Fewer than min_attempts results in the window: std::nullopt.
+  // Fewer than min_attempts results in the window (but some): std::nullopt.
   std::optional<double> ValidShare(double travelled, int min_attempts);
   void Clear() { results_.clear(); }
 
  private:
   double window_;
   std::deque<std::pair<double, bool>> results_;
+  std::optional<double> last_result_;  // [m] travelled at the last result ever added
 };
 
 }  // namespace meander::planner
