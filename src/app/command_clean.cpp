@@ -256,7 +256,9 @@ void RegisterCleanCommand(CLI::App& app) {
           {"valid", homing_audit.valid},
           {"median_abs_compass_error_rad", homing_audit.median_abs_compass_error_rad},
           {"false_compass_share", homing_audit.false_compass_share},
-          {"false_compass_threshold_rad", eval::kFalseCompassError}}},
+          {"false_compass_threshold_rad", eval::kFalseCompassError},
+          {"full_searches", homing_audit.full_searches},
+          {"full_search_valid", homing_audit.full_search_valid}}},
         {"returned_home", r.returned_home},
         {"edge_pass_m", r.edge_pass.length_m},
         {"edge_pass_end", r.edge_pass.end},
@@ -320,9 +322,11 @@ void RegisterCleanCommand(CLI::App& app) {
     if (loc.first_heading_lost_time_s >= 0.0)
       sum << ", first at " << Fixed(loc.first_heading_lost_time_s / 60.0, 1) << " min";
     sum << " (localization.png)\n";
-    sum << "homing: " << homing_audit.valid << " results, median compass error " << Fixed(homing_audit.median_abs_compass_error_rad, 3)
-        << " rad, " << Fixed(100 * homing_audit.false_compass_share, 1) << " % more than " << Fixed(eval::kFalseCompassError, 1)
-        << " rad off";
+    sum << "homing: " << homing_audit.valid << " landmark results, median compass error "
+        << Fixed(homing_audit.median_abs_compass_error_rad, 3) << " rad, " << Fixed(100 * homing_audit.false_compass_share, 1)
+        << " % more than " << Fixed(eval::kFalseCompassError, 1) << " rad off";
+    if (homing_audit.full_searches > 0)
+      sum << "; " << homing_audit.full_searches << " full searches (place searches, dock view)";
     if (r.homing_gated > 0) sum << "; " << r.homing_gated << " kept out by the filter's compass gate";
     sum << (clean->homing_csv ? " (homing.csv)\n" : "\n");
     io::WriteFileAtomic(dir + "summary.txt", sum.str());

@@ -57,8 +57,14 @@ std::string HomingAuditCsv(const std::vector<HomingAuditRecord>& records) {
 HomingAuditSummary SummarizeHomingAudit(const std::vector<HomingAuditRecord>& records) {
   HomingAuditSummary s;
   std::vector<double> err;
-  for (const HomingAuditRecord& r : records)
+  for (const HomingAuditRecord& r : records) {
+    if (!r.predicted) {
+      ++s.full_searches;
+      s.full_search_valid += r.valid;
+      continue;
+    }
     if (r.valid) err.push_back(std::abs(r.CompassError()));
+  }
   s.valid = int(err.size());
   if (err.empty()) return s;
   const auto mid = err.begin() + std::ptrdiff_t(err.size() / 2);

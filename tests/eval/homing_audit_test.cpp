@@ -55,9 +55,18 @@ TEST(HomingAudit, RecordsTheTruthAndPassesResultsThrough) {
   EXPECT_NEAR(audit.records()[1].CompassError(), 0.7, 1e-12);
   EXPECT_FALSE(audit.records()[1].predicted);
 
-  const HomingAuditSummary sum = SummarizeHomingAudit(audit.records());
-  EXPECT_EQ(sum.valid, 2);
-  EXPECT_DOUBLE_EQ(sum.false_compass_share, 0.5);
+  // The summary scores the predicted call (a landmark measurement) and counts the full search
+  // apart.
+  HomingAuditSummary sum = SummarizeHomingAudit(audit.records());
+  EXPECT_EQ(sum.valid, 1);
+  EXPECT_DOUBLE_EQ(sum.false_compass_share, 0.0);
+  EXPECT_EQ(sum.full_searches, 1);
+  EXPECT_EQ(sum.full_search_valid, 1);
+  audit.Home(s, c, homing::HomingPrediction{0.1, 0.6});
+  audit.Home(s, c, homing::HomingPrediction{0.1, 0.6});  // the fourth call: the offset
+  sum = SummarizeHomingAudit(audit.records());
+  EXPECT_EQ(sum.valid, 3);
+  EXPECT_NEAR(sum.false_compass_share, 1.0 / 3.0, 1e-12);
 
   std::istringstream csv(HomingAuditCsv(audit.records()));
   std::string line;

@@ -52,11 +52,16 @@ class AuditedHoming final : public homing::HomingMethod {
 // One row per record, with a header.
 std::string HomingAuditCsv(const std::vector<HomingAuditRecord>& records);
 
-// Valid results only: share with |compass error| > threshold, and the median |compass error|.
+// Valid results with a prediction (the landmark measurements the filter corrects with): share
+// with |compass error| > threshold, and the median |compass error|. Calls without a prediction
+// (full searches: whole-map place searches, homing on the dock view) are counted apart, for they
+// compare views metres apart on purpose.
 struct HomingAuditSummary {
   int valid = 0;
   double median_abs_compass_error_rad = 0.0;
   double false_compass_share = 0.0;  // |compass error| > kFalseCompassError
+  int full_searches = 0;             // calls without a prediction
+  int full_search_valid = 0;         // ... that gave a result
 };
 constexpr double kFalseCompassError = 0.3;  // [rad]
 HomingAuditSummary SummarizeHomingAudit(const std::vector<HomingAuditRecord>& records);
