@@ -47,6 +47,23 @@ std::string Fixed(double v, int digits) {
   return buf;
 }
 
+// The robot's whole-map place searches: when, what set them off, what they found.
+nlohmann::json RelocalizationJson(const std::vector<planner::RelocalizationRecord>& records) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const planner::RelocalizationRecord& r : records) {
+    nlohmann::json j = {{"time_s", r.time_s},
+                        {"valid_share", r.valid_share},
+                        {"best_node", r.decision.best_node},
+                        {"best_ratio", r.decision.best_ratio},
+                        {"best_local_ratio", r.decision.best_local_ratio},
+                        {"jump_m", r.decision.jump_m},
+                        {"moved", r.decision.pose.has_value()}};
+    if (r.decision.pose) j["pose"] = {r.decision.pose->x, r.decision.pose->y, r.decision.pose->theta};
+    out.push_back(j);
+  }
+  return out;
+}
+
 }  // namespace
 
 void RegisterCleanCommand(CLI::App& app) {
@@ -263,8 +280,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"edge_pass_m", r.edge_pass.length_m},
         {"edge_pass_end", r.edge_pass.end},
         {"edge_pass_bumps", r.edge_pass.bumps},
-        {"relocalization_searches", r.relocalization_searches},
-        {"relocalizations", r.relocalizations},
+        {"relocalization_searches", RelocalizationJson(r.relocalizations)},
         {"collisions", r.collisions},
         {"planner_decisions", r.decisions.size()},
         {"planner_decision_mean_s", r.decisions.empty() ? 0.0 : decision_sum / double(r.decisions.size())},
@@ -306,9 +322,12 @@ void RegisterCleanCommand(CLI::App& app) {
     sum << "\n";
     sum << "edge pass along the walls: " << Fixed(r.edge_pass.length_m, 1) << " m, " << r.edge_pass.bumps
         << " bumps, ended: " << r.edge_pass.end << "\n";
-    if (r.relocalization_searches > 0)
-      sum << "relocalization: " << r.relocalization_searches << " whole-map searches, " << r.relocalizations
+    if (!r.relocalizations.empty()) {
+      const auto moved = std::count_if(r.relocalizations.begin(), r.relocalizations.end(),
+                                       [](const planner::RelocalizationRecord& x) { return x.decision.pose.has_value(); });
+      sum << "relocalization: " << r.relocalizations.size() << " whole-map searches, " << moved
           << " moved the estimate\n";
+    }
     sum << (r.returned_home ? "returned to the dock by its own estimate" : "did NOT manage to return to the dock")
         << "; truly " << Fixed(r.dock_error_m, 3) << " m from it; " << r.collisions << " collisions\n";
     sum << "final estimate: " << Fixed(r.final_position_error_m, 3) << " m and " << Fixed(r.final_heading_error_rad, 3)

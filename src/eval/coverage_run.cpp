@@ -138,8 +138,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.collisions = robot.collisions();
   r.returned_home = cleaner.returned_home();
   r.edge_pass = cleaner.edge_pass();
-  r.relocalization_searches = cleaner.relocalization_searches();
-  r.relocalizations = cleaner.relocalizations();
+  r.relocalizations = cleaner.relocalization_records();
   r.dock_error_m = robot.true_pose().DistanceTo(config.dock);
   r.final_position_error_m = filter.Estimate().DistanceTo(robot.true_pose());
   r.final_heading_error_rad = AngleDiff(filter.Estimate().theta, robot.true_pose().theta);

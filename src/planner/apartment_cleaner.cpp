@@ -299,18 +299,20 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
 
 void ApartmentCleaner::MaybeRelocalize() {
   const RelocalizationOptions& o = config_.relocalization;
-  if (!o.enabled || way_travelled_ - last_search_at_ < o.search_spacing) return;
+  // Without a match ratio (the noise model) a search could not tell one place from another.
+  if (!o.enabled || !homing_.HasMatchRatio() || way_travelled_ - last_search_at_ < o.search_spacing) return;
   const std::optional<double> share = homing_validity_.ValidShare(way_travelled_, o.min_attempts);
   if (!share || *share >= o.lost_valid_share) return;
   last_search_at_ = way_travelled_;
-  ++relocalization_searches_;
   const homing::View view = robot_.CaptureView();
   const std::vector<PlaceMatch> matches = MatchPlaces(map_, homing_, view, SpacedNodes(map_, o.node_spacing));
-  const Pose2 est = filter_.Estimate();
-  const std::optional<Pose2> pose = RelocalizedPose(map_, matches, est, o);
-  if (!pose) return;
-  ++relocalizations_;
-  filter_.SetCloud(CloudAround(*pose, filter_.cloud().size(), o, rng_));
+  RelocalizationRecord rec;
+  rec.time_s = robot_.Now();
+  rec.valid_share = *share;
+  rec.decision = DecideRelocalization(map_, matches, filter_.Estimate(), o);
+  relocalization_records_.push_back(rec);
+  if (!rec.decision.pose) return;
+  filter_.SetCloud(CloudAround(*rec.decision.pose, filter_.cloud().size(), o, rng_));
   homing_validity_.Clear();
 }
 

@@ -29,21 +29,25 @@ std::vector<PlaceMatch> MatchPlaces(const topomap::TopoMetricMap& map, homing::H
   return out;
 }
 
-std::optional<Pose2> RelocalizedPose(const topomap::TopoMetricMap& map, const std::vector<PlaceMatch>& matches,
-                                     const Pose2& estimate, const RelocalizationOptions& o) {
+RelocalizationDecision DecideRelocalization(const topomap::TopoMetricMap& map, const std::vector<PlaceMatch>& matches,
+                                            const Pose2& estimate, const RelocalizationOptions& o) {
+  RelocalizationDecision d;
   const PlaceMatch* best = nullptr;
-  double best_local = std::numeric_limits<double>::infinity();
   for (const PlaceMatch& m : matches) {
     if (!best || m.ratio < best->ratio) best = &m;
     if ((map.node(m.node_id).estimate.position() - estimate.position()).norm() <= o.local_radius)
-      best_local = std::min(best_local, m.ratio);
+      d.best_local_ratio = std::min(d.best_local_ratio, m.ratio);
   }
-  if (!best || best->ratio > o.max_ratio || best->ratio > best_local - o.ratio_margin) return std::nullopt;
+  if (!best) return d;
   const Pose2& node = map.node(best->node_id).estimate;
-  if ((node.position() - estimate.position()).norm() < o.min_jump) return std::nullopt;
+  d.best_node = best->node_id;
+  d.best_ratio = best->ratio;
+  d.jump_m = (node.position() - estimate.position()).norm();
+  if (best->ratio > o.max_ratio || best->ratio > d.best_local_ratio - o.ratio_margin || d.jump_m < o.min_jump) return d;
   // θ_C = θ_node − θ_current (DESIGN.md §3); the position is the node's: the home vector's length
   // is unknown, and the matched node is within a few decimetres (its ratio is that low).
-  return Pose2(node.x, node.y, WrapAngle(node.theta - best->compass));
+  d.pose = Pose2(node.x, node.y, WrapAngle(node.theta - best->compass));
+  return d;
 }
 
 localization::ParticleCloud CloudAround(const Pose2& pose, int num_particles, const RelocalizationOptions& o, Rng& rng) {

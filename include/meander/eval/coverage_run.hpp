@@ -69,8 +69,7 @@ struct CleaningRunResult {
   int64_t homing_gated = 0;                 // homing measurements the filter's compass gate kept out
   bool returned_home = false;
   planner::EdgePassRecord edge_pass;        // robot side: how the edge pass went
-  int relocalization_searches = 0;          // robot side: whole-map place searches on the way
-  int relocalizations = 0;                  // ... that moved the cloud
+  std::vector<planner::RelocalizationRecord> relocalizations;  // robot side: whole-map place searches on the way
   int collisions = 0;
   int turns = 0;                            // turns on the spot (true path, heading change > 45° without moving)
   double turn_angle_rad = 0.0;              // total |heading change| of the true path

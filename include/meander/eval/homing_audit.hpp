@@ -39,6 +39,7 @@ class AuditedHoming final : public homing::HomingMethod {
   homing::HomingMeasurement Home(const homing::View& snapshot, const homing::View& current,
                                  const std::optional<homing::HomingPrediction>& prediction) override;
   bool NeedsImages() const override { return inner_->NeedsImages(); }
+  bool HasMatchRatio() const override { return inner_->HasMatchRatio(); }
   double OutlierRate() const override { return inner_->OutlierRate(); }
 
   const std::vector<HomingAuditRecord>& records() const { return records_; }

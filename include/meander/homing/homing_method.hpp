@@ -47,6 +47,9 @@ class HomingMethod {
                                  const std::optional<HomingPrediction>& prediction) = 0;
   // True when Views must carry images (min-warping); false for the noise model.
   virtual bool NeedsImages() const = 0;
+  // True when results carry a match ratio (HomingMeasurement::match_ratio): how alike the two
+  // views are, so that a whole-map search can tell the place (planner/relocalization.hpp).
+  virtual bool HasMatchRatio() const { return false; }
   // Share of results unrelated to the pose (wrong matches): the outlier component of the filter's
   // homing likelihood when ParticleFilterOptions::homing_outlier is left to the method.
   virtual double OutlierRate() const { return 0.0; }

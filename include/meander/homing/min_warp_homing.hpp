@@ -23,6 +23,7 @@ class MinWarpHoming : public HomingMethod {
   HomingMeasurement Home(const View& snapshot, const View& current,
                          const std::optional<HomingPrediction>& prediction) override;
   bool NeedsImages() const override { return true; }
+  bool HasMatchRatio() const override { return true; }
   double OutlierRate() const override { return options_.outlier_rate; }
 
   const MinWarpOptions& options() const { return options_; }

@@ -389,8 +389,7 @@ class ApartmentCleaner {
   int transit_bumps() const { return transit_bumps_; }
   const EdgePassRecord& edge_pass() const { return edge_pass_; }
   // Whole-map place searches run on the way (RelocalizationOptions), and how many moved the cloud.
-  int relocalization_searches() const { return relocalization_searches_; }
-  int relocalizations() const { return relocalizations_; }
+  const std::vector<RelocalizationRecord>& relocalization_records() const { return relocalization_records_; }
   const CleanerStatus& status() const { return status_; }
 
  private:
@@ -501,7 +500,7 @@ class ApartmentCleaner {
   HomingValidityWindow homing_validity_{2.0};
   double way_travelled_ = 0.0;                 // [m] on transits, sweeps and the edge pass
   double last_search_at_ = -1e9;               // [m] way_travelled_ at the last search
-  int relocalization_searches_ = 0, relocalizations_ = 0;
+  std::vector<RelocalizationRecord> relocalization_records_;
   EdgePassRecord edge_pass_;
   bool bumped_ = false;  // the last motion ended at the bumper
   CleanerStatus status_;

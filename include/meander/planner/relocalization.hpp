@@ -25,7 +25,10 @@
 namespace meander::planner {
 
 struct RelocalizationOptions {
-  bool enabled = false;           // off by default (measured in session 12, docs/RESULTS.md)
+  // Measured with min-warping over 10 seeds (docs/RESULTS.md, session 12): family apartment
+  // 85.1 -> 85.9 %, docked 6 -> 8 of 10; apartment_a 88.8 -> 89.4 %, 8 of 10 both; studio
+  // 91.1 -> 91.7 %, 10 of 10 both. Only with a homing method that gives match ratios.
+  bool enabled = true;
   double window = 2.0;            // [m] the homing results of this much travel are judged
   int min_attempts = 8;           // ... when there are at least this many of them
   double lost_valid_share = 0.25; // a search when fewer of them than this were measurements
@@ -40,7 +43,7 @@ struct RelocalizationOptions {
 
   template <class V>
   void Visit(V& v) {
-    v("enabled", enabled, "search the whole map for the current view when homing rejects most landmarks on the way (off)");
+    v("enabled", enabled, "search the whole map for the current view when homing rejects most landmarks on the way (on; min-warping only)");
     v("window", window, 0.1, 100.0, "travel whose homing results are judged [m] (2)");
     v("min_attempts", min_attempts, 1, 100000, "homing results needed in the window (8)");
     v("lost_valid_share", lost_valid_share, 0.0, 1.0, "a search when fewer of them were measurements (0.25)");
@@ -69,11 +72,31 @@ struct PlaceMatch {
 std::vector<PlaceMatch> MatchPlaces(const topomap::TopoMetricMap& map, homing::HomingMethod& homing,
                                     const homing::View& current, const std::vector<int>& node_ids);
 
+// What a search found and decided.
+struct RelocalizationDecision {
+  std::optional<Pose2> pose;  // where the cloud restarts; std::nullopt: the estimate stays
+  int best_node = -1;         // the best match's node (-1: no match)
+  double best_ratio = 1.0;    // its match ratio
+  double best_local_ratio = 1.0;  // the best within local_radius of the estimate (1: none there)
+  double jump_m = 0.0;        // [m] from the estimate to the best match's node
+};
+
 // Where the matches put the robot: the pose of the best match's node turned by its compass, when
 // it is at most max_ratio, ratio_margin better than every match within local_radius of the
-// estimate, and at least min_jump from it. std::nullopt: the estimate stays.
-std::optional<Pose2> RelocalizedPose(const topomap::TopoMetricMap& map, const std::vector<PlaceMatch>& matches,
-                                     const Pose2& estimate, const RelocalizationOptions& options);
+// estimate, and at least min_jump from it.
+RelocalizationDecision DecideRelocalization(const topomap::TopoMetricMap& map, const std::vector<PlaceMatch>& matches,
+                                            const Pose2& estimate, const RelocalizationOptions& options);
+inline std::optional<Pose2> RelocalizedPose(const topomap::TopoMetricMap& map, const std::vector<PlaceMatch>& matches,
+                                            const Pose2& estimate, const RelocalizationOptions& options) {
+  return DecideRelocalization(map, matches, estimate, options).pose;
+}
+
+// One search on the way, for the run's record (metrics.json).
+struct RelocalizationRecord {
+  double time_s = 0.0;
+  double valid_share = 0.0;  // of the homing results in the window that set it off
+  RelocalizationDecision decision;
+};
 
 // A cloud of `num_particles` around `pose` (Gaussian spreads of the options), equal weights.
 localization::ParticleCloud CloudAround(const Pose2& pose, int num_particles, const RelocalizationOptions& options,
