@@ -65,9 +65,11 @@ struct ApartmentCleanerOptions {
   int transit_landmark_sectors = 4;           // at most one per sector: constraints in different directions (§10.4)
   // [m] every map node of a part also homes against other parts' nodes within this (0: off). 1 m,
   // min-warping, 10 seeds (session 10, edge_homing off): apartment_a 87.2 -> 90.7 %, docked 7 -> 9;
-  // but the family apartment (also edge_map_updates off) 83.9 -> 78.2 %, two runs at 67 and 47 %.
-  // Off until that is understood.
-  double part_cross_landmark_radius = 0.0;
+  // but the family apartment ended off the dock more often (session 11: 4 of 10 docked against 6),
+  // every time after an edge pass that lost the estimate. With the relocalization (session 12,
+  // docs/RESULTS.md), 10 seeds: family 85.9 -> 86.3 %, docked 8 -> 10; apartment_a 89.4 -> 90.7 %,
+  // 8 -> 10; studio 91.7 -> 91.5 %, 10 both. On, 1 m.
+  double part_cross_landmark_radius = 1.0;
   int max_drops = 3;                  // a start that failed this often (from different places) is dropped for good
   double retry_distance = 0.5;        // [m] a failed start is retried only from at least this far away
   int max_stuck_backups = 6;          // backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part
@@ -181,9 +183,10 @@ struct ApartmentCleanerOptions {
   // compass disagreement) but corrects only with the range beams against the robot's map. A body
   // 1 cm from the wall sees the wall at a parallax no map node saw it at, and min-warping's wrong
   // compass there turned estimates round on the pass (family seeds 2 and 4, session 9: lost, 4.7
-  // and 7.5 m off the dock; off: docked within 0.07 m). Not yet measured over 10 seeds on its own:
-  // on by default (docs/RESULTS.md, session 10).
-  bool edge_homing = true;
+  // and 7.5 m off the dock; off: docked within 0.07 m). Off by default since session 12, with the
+  // cross landmarks above (measured together, 10 seeds; the relocalization still uses the pass's
+  // homing results).
+  bool edge_homing = false;
   // Range scans of the edge pass written into the robot's occupancy map. Off: the pass corrects
   // against the map its parts and transits built and does not redraw the walls it follows at its
   // own, possibly drifting, estimate, which the map correction would then follow (apartment_a,
@@ -216,7 +219,7 @@ struct ApartmentCleanerOptions {
     v("transit_landmark_radius", transit_landmark_radius, 0.1, 10.0, "landmark search radius on transit [m] (1.0)");
     v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
     v("part_cross_landmark_radius", part_cross_landmark_radius, 0.0, 10.0,
-      "parts' nodes also home against other parts' nodes within this, one per transit sector [m] (0: off)");
+      "parts' nodes also home against other parts' nodes within this, one per transit sector [m] (1; 0: off)");
     v("max_drops", max_drops, 1, 1000, "failures after which a candidate start is dropped for good (3)");
     v("retry_distance", retry_distance, 0.0, 10.0, "a failed start is retried only from this far away [m] (0.5)");
     v("max_stuck_backups", max_stuck_backups, 0, 1000, "backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part (6)");
@@ -269,7 +272,7 @@ struct ApartmentCleanerOptions {
     v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that end the edge pass as wedged (6)");
     v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0: counted, the default; 0.25 repeats less, misses more)");
     v("edge_map_updates", edge_map_updates, "the edge pass writes its range scans into the occupancy map (on)");
-    v("edge_homing", edge_homing, "homing corrections on the edge pass (on; off: only measured, for the lost test)");
+    v("edge_homing", edge_homing, "homing corrections on the edge pass (off: only measured, for the lost test and the relocalization)");
     v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.4)");
     v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps end the pass [m] (0.3)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
