@@ -59,11 +59,11 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
                                    topomap::LandmarkSelector& landmarks, homing::HomingMethod& homing,
                                    uint64_t seed)
     : config_(config), robot_(robot), filter_(filter), map_(map), landmarks_(landmarks), homing_(homing),
-      rng_(Rng::ForPurpose(seed, "planner")), occupancy_(config.occupancy) {
+      rng_(Rng::ForPurpose(seed, "planner")), occupancy_(config.occupancy),
+      homing_validity_(config.relocalization.window) {
   config_.part.max_snapshots = config.cleaner.lane_snapshots;
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
-  homing_validity_ = HomingValidityWindow(config.relocalization.window);
   time_limit_ = config.cleaner.max_sim_time;
   if (config.cleaner.calibrate_wheels) filter_.EnableWheelCalibration(config.wheel_calibration);
   // Sweeps and the way back are followed closely (they hug walls, lead between chair legs).

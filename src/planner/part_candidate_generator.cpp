@@ -333,11 +333,13 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
       t_lo -= std::max(o.border_tolerance, o.first_lane_overrun);
       t_hi += std::max(o.border_tolerance, o.first_lane_overrun);
       auto at = [&](double off, double t) -> Eigen::Vector2d { return off * ow + t * d; };
-      // From t0 toward t1 on the line at offset off, to where the strip ahead is cleaned.
-      auto RunUntilCleaned = [&](double off, double t0, double t1) {
+      // From t0 toward t1 on the line at offset off, while the strip ahead is (cleaned = true)
+      // or is not (false) cleaned; where that stops.
+      auto run_while = [&](double off, double t0, double t1, bool cleaned) {
         const double sgn = t1 >= t0 ? 1.0 : -1.0;
         double t = t0;
-        while (sgn * (t1 - t) > 1e-9 && !ahead_cleaned(at(off, t), sgn * d)) t += sgn * std::min(kStopStep, std::abs(t1 - t));
+        while (sgn * (t1 - t) > 1e-9 && ahead_cleaned(at(off, t), sgn * d) == cleaned)
+          t += sgn * std::min(kStopStep, std::abs(t1 - t));
         return t;
       };
       double known_lo = -std::numeric_limits<double>::infinity(), known_hi = -known_lo;  // free-floor groups
@@ -437,11 +439,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
           if (stops) {
             // The first lane drives over the cleaned floor at its start (the cleaner's
             // first_lane_cleaned_skip) and ends at the next cleaned floor after it.
-            const double sgn = t_end >= t_start ? 1.0 : -1.0;
-            double skip = t_start;
-            while (sgn * (t_end - skip) > 1e-9 && ahead_cleaned(at(c, skip), sgn * d))
-              skip += sgn * std::min(kStopStep, std::abs(t_end - skip));
-            le = RunUntilCleaned(c, skip, t_end);
+            le = run_while(c, run_while(c, t_start, t_end, true), t_end, false);
           }
           cand.predicted_lanes.push_back({at(c, ls), at(c, le)});
           const bool first_lane_short = stops && std::abs(le - ls) < stop.min_lane - 1e-9;
@@ -457,7 +455,7 @@ std::vector<PartCandidate> PartCandidateGenerator::GenerateImpl(const PlanningVi
             while ((sgn < 0 ? t - step >= ls - 1e-9 : t + step <= ls + 1e-9) && may_drive(at(off, t + sgn * step)))
               t += sgn * step;
             if (stops) {
-              t = RunUntilCleaned(off, le, t);
+              t = run_while(off, le, t, false);
               if (std::abs(t - le) < stop.min_lane - 1e-9) break;  // the part ends there
             }
             if (std::abs(t - le) < o.min_lane_length - 1e-9) break;

@@ -50,16 +50,16 @@ TEST(Relocalization, TheBestMatchElsewhereInTheMapMovesTheEstimateThere) {
 
   RelocalizationOptions o;
   const Pose2 lost(5.1, 0.1, 0.6);  // the estimate in room B
-  const std::optional<Pose2> found = RelocalizedPose(w.map, matches, lost, o);
+  const std::optional<Pose2> found = DecideRelocalization(w.map, matches, lost, o).pose;
   ASSERT_TRUE(found.has_value());
   EXPECT_LT((found->position() - truth.position()).norm(), 0.6) << found->position().transpose();
   EXPECT_LT(std::abs(AngleDiff(found->theta, truth.theta)), 0.15) << "heading from the node's and the compass";
 
   // An estimate already in room A stays: the best match is near it.
-  EXPECT_FALSE(RelocalizedPose(w.map, matches, Pose2(0.1, 0.0, 0.6), o).has_value());
+  EXPECT_FALSE(DecideRelocalization(w.map, matches, Pose2(0.1, 0.0, 0.6), o).pose.has_value());
   // No match distinct enough: nothing moves.
   o.max_ratio = 0.05;
-  EXPECT_FALSE(RelocalizedPose(w.map, matches, lost, o).has_value());
+  EXPECT_FALSE(DecideRelocalization(w.map, matches, lost, o).pose.has_value());
 }
 
 TEST(Relocalization, AMatchNotClearlyBetterThanTheLocalOnesChangesNothing) {
@@ -68,13 +68,13 @@ TEST(Relocalization, AMatchNotClearlyBetterThanTheLocalOnesChangesNothing) {
   map.AddNode(Node(Pose2(3.0, 0.0, 0.0), nullptr, 0));
   RelocalizationOptions o;  // max_ratio 0.6, margin 0.1, local radius 1 m
   const Pose2 est(3.2, 0.0, 0.0);
-  EXPECT_FALSE(RelocalizedPose(map, {{0, 0.45, 0.0}, {1, 0.5, 0.0}}, est, o).has_value());
-  const std::optional<Pose2> p = RelocalizedPose(map, {{0, 0.35, 0.2}, {1, 0.5, 0.0}}, est, o);
+  EXPECT_FALSE(DecideRelocalization(map, {{0, 0.45, 0.0}, {1, 0.5, 0.0}}, est, o).pose.has_value());
+  const std::optional<Pose2> p = DecideRelocalization(map, {{0, 0.35, 0.2}, {1, 0.5, 0.0}}, est, o).pose;
   ASSERT_TRUE(p.has_value());
   EXPECT_NEAR(p->x, 0.0, 1e-12);
   EXPECT_NEAR(p->theta, -0.2, 1e-12);  // θ_current = θ_node − θ_C
   // Without any match near the estimate, a distinct match far away is taken.
-  EXPECT_TRUE(RelocalizedPose(map, {{0, 0.5, 0.0}}, est, o).has_value());
+  EXPECT_TRUE(DecideRelocalization(map, {{0, 0.5, 0.0}}, est, o).pose.has_value());
 }
 
 TEST(Relocalization, ValidityWindowForgetsOldResultsAndNeedsEnoughOfThem) {

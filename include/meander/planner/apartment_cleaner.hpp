@@ -500,7 +500,7 @@ class ApartmentCleaner {
   double compass_disagreement_ = 0.0;  // [rad] running mean |measured - predicted compass| on the way
   // Relocalization: the homing results on the way, the travel so far, where the last search was.
   void MaybeRelocalize();
-  HomingValidityWindow homing_validity_{2.0};
+  HomingValidityWindow homing_validity_;
   double way_travelled_ = 0.0;                 // [m] on transits, sweeps and the edge pass
   double last_search_at_ = -1e9;               // [m] way_travelled_ at the last search
   std::vector<RelocalizationRecord> relocalization_records_;

@@ -86,10 +86,6 @@ struct RelocalizationDecision {
 // estimate, and at least min_jump from it.
 RelocalizationDecision DecideRelocalization(const topomap::TopoMetricMap& map, const std::vector<PlaceMatch>& matches,
                                             const Pose2& estimate, const RelocalizationOptions& options);
-inline std::optional<Pose2> RelocalizedPose(const topomap::TopoMetricMap& map, const std::vector<PlaceMatch>& matches,
-                                            const Pose2& estimate, const RelocalizationOptions& options) {
-  return DecideRelocalization(map, matches, estimate, options).pose;
-}
 
 // One search on the way, for the run's record (metrics.json).
 struct RelocalizationRecord {
