@@ -72,10 +72,18 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
     d_ += last_v_ * dt_ * std::sin(alpha_);
   }
   if (bumped) {
-    // Reversing into something (the bump came from behind): turn away on the spot instead.
-    const bool reversing = mode_ == WallFollowMode::kBackOff;
-    mode_ = reversing ? WallFollowMode::kBumpTurn : WallFollowMode::kBackOff;
-    left_ = reversing ? o_.bump_turn : o_.backoff;
+    if (mode_ == WallFollowMode::kBackOff) {
+      // Reversing into something (the bump came from behind): turn away on the spot instead.
+      mode_ = WallFollowMode::kBumpTurn;
+      left_ = o_.bump_turn;
+    } else if (mode_ == WallFollowMode::kBumpTurn) {
+      // Grazing what it turns beside: ahead on the turned-away heading (see the header).
+      mode_ = WallFollowMode::kBumpAhead;
+      left_ = o_.backoff;
+    } else {
+      mode_ = WallFollowMode::kBackOff;
+      left_ = o_.backoff;
+    }
     tracking_ = false;
   }
   const Line line = SideLine(scan);
@@ -100,6 +108,14 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
       if (left_ > 0.0) {
         left_ -= turn_rate * dt_;
         return Command(0.0, -turn_rate);
+      }
+      mode_ = WallFollowMode::kFollow;
+      tracking_ = false;
+      break;
+    case WallFollowMode::kBumpAhead:
+      if (left_ > 0.0) {
+        left_ -= 0.5 * o_.speed * dt_;
+        return Command(0.5 * o_.speed, 0.0);
       }
       mode_ = WallFollowMode::kFollow;
       tracking_ = false;

@@ -129,6 +129,40 @@ TEST(WallFollower, ABumpReversesAndABumpWhileReversingTurnsAwayInstead) {
   EXPECT_GT(turn.v_left, 0.0);
 }
 
+TEST(WallFollower, ABodyGrazingACupboardFrontGetsFreeInsteadOfBumpingOnTheSpot) {
+  // A low cupboard (a TV sideboard) against the top wall of a room, followed on the left, the
+  // body starting within a millimetre of its front and heading a little toward it: the first
+  // bump comes at once. Measured before the fix (apartment_a, seed 3, and here 1 start in 40): the
+  // body alternated between reversing (which, turned away, leads into the front) and turning
+  // (the wheels' noise moves it a hair into what it grazes), bumping every cycle on the spot.
+  world::FloorPlan plan = world::MakeRectangleRoom(4.0, 3.6, 2.5, 0.02);
+  world::SetCellsInRect(plan, {0.9, 3.14}, {2.7, 3.6}, world::CellClass::kOccupied);
+  world::RebuildSpans(plan);
+  const RobotGeometry geo;
+  int worst = 0;
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    sim::SimulatedRobot robot(
+        plan, geo, sim::SimulatedRobotOptions{}, {2.3, 2.972 + 0.0001 * double(seed % 5), 0.03 * double(seed % 4)},
+        seed, [&plan](const Pose2& p, Rng& rng) { return world::SimulateRangeScan(plan, p, {}, rng); }, nullptr);
+    WallFollower follower(WallFollowerOptions{}, geo.radius(), geo.half_axle, robot.CycleTime(), WallSide::kLeft);
+    bool bumped = false;
+    double travelled = 0.0;
+    int bumps = 0;
+    for (int i = 0; i < 3000 && travelled < 1.5; ++i) {
+      const WheelOdometry odo = robot.Step(follower.Step(robot.ReadRanges(), bumped));
+      bumped = robot.Bumped();
+      bumps += bumped;
+      travelled += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+    }
+    worst = std::max(worst, bumps);
+    // Round the cupboard's end and up along its side: past its end, beside its side face.
+    const Pose2 end = robot.true_path().back();
+    EXPECT_GT(end.x, 2.75) << "seed " << seed << ": " << bumps << " bumps";
+    EXPECT_GT(end.y, 3.2) << "seed " << seed << ": " << bumps << " bumps";
+  }
+  EXPECT_LE(worst, 3);
+}
+
 TEST(WallFollower, AnObstacleAheadTurnsAwayFromTheWallOnTheSpot) {
   const RobotGeometry geo;
   WallFollower f(WallFollowerOptions{}, geo.radius(), geo.half_axle, 0.1, WallSide::kRight);
@@ -150,3 +184,4 @@ TEST(WallFollower, AnObstacleAheadTurnsAwayFromTheWallOnTheSpot) {
 
 }  // namespace
 }  // namespace meander::planner
+

@@ -17,7 +17,12 @@
 //   outer      the side beam loses the wall (it ended: a door frame, the end of a cupboard):
 //              arc toward the wall side around the corner at radius d*, until the beams find
 //              the wall's next face;
-//   bumped     reverse a little, turn away from the wall by bump_turn, go on.
+//   bumped     reverse a little, turn away from the wall by bump_turn, go on. A bump while
+//              reversing turns away at once; a bump while turning (the wheels' noise moved the
+//              body a hair into what it grazes: a pure turn cannot collide) drives ahead a little
+//              on the turned-away heading, which leads away from the wall (reversing there would
+//              lead into it: measured, the body touching a sideboard's front alternated between
+//              reversing and turning, bumping at every cycle, until the pass gave up as wedged).
 //
 // The wall is on one fixed side (left: counter-clockwise around a room, right: clockwise).
 // Deterministic: the command is a function of the scans and the bumper flags so far.
@@ -77,7 +82,7 @@ struct WallFollowerOptions {
 };
 
 enum class WallSide { kLeft, kRight };
-enum class WallFollowMode { kFollow, kInnerCorner, kOuterCorner, kBackOff, kBumpTurn };
+enum class WallFollowMode { kFollow, kInnerCorner, kOuterCorner, kBackOff, kBumpTurn, kBumpAhead };
 
 class WallFollower {
  public:
