@@ -109,42 +109,53 @@ Side Plain(const std::vector<float>& img, int width, int rows, double* max_norm2
   return side;
 }
 
-// The two sides of every scale, rows from the horizon. σ > 1: the current column is magnified,
-// so A = the snapshot folded by σ, B = the current's first rows; σ < 1 the other way round.
-// Both sides of a scale have the same number of rows (the folded side's).
+// One image's side of every scale, rows from the horizon. σ > 1: the current column is
+// magnified, so side A (the snapshot's) is the snapshot folded by σ and side B the current's
+// first rows; σ < 1 the other way round. Both sides of a scale have the same number of rows (the
+// folded side's, which the taps alone fix). max_norm2: the largest squared norm of a column as
+// this side compares it (whole, or magnified).
+struct RoleSides {
+  std::vector<Side> scales;
+  double max_norm2 = 0.0;
+};
+
+RoleSides MakeRoleSides(const Panorama& image, ViewRole role, const MinWarpGeometry& g) {
+  const int W = image.width, H = image.height;
+  const auto img = QuantizeFromHorizon(image);
+  RoleSides out;
+  for (double sigma : g.scale_set.scales) {
+    if (sigma == 1.0) {
+      out.scales.push_back(Plain(img, W, H, &out.max_norm2));
+      continue;
+    }
+    const bool current_magnified = sigma > 1.0;
+    const auto taps = MagnifyTaps(H, current_magnified ? sigma : 1.0 / sigma, g.elevation_model);
+    const bool magnified = current_magnified == (role == ViewRole::kCurrent);
+    if (magnified) {
+      int rows = 0;
+      for (const MagnifyTap& t : taps) rows = std::max(rows, t.i1 + 1);
+      Side kept = Plain(img, W, rows, nullptr);
+      kept.norms = MagnifiedNorms(img, W, taps, out.max_norm2);
+      out.scales.push_back(std::move(kept));
+    } else {
+      Side folded = Fold(img, W, taps);
+      folded.norms = Plain(img, W, H, &out.max_norm2).norms;
+      out.scales.push_back(std::move(folded));
+    }
+  }
+  return out;
+}
+
+// Both sides of a pair (the reference build's input).
 struct ScaleSides {
   std::vector<Side> a, b;
   double max_norm2 = 0.0;
 };
 
 ScaleSides MakeSides(const Panorama& snapshot, const Panorama& current, const MinWarpGeometry& g) {
-  const int W = snapshot.width, H = snapshot.height;
-  const auto snap = QuantizeFromHorizon(snapshot);
-  const auto cur = QuantizeFromHorizon(current);
-  ScaleSides sides;
-  for (double sigma : g.scale_set.scales) {
-    if (sigma == 1.0) {
-      sides.a.push_back(Plain(snap, W, H, &sides.max_norm2));
-      sides.b.push_back(Plain(cur, W, H, &sides.max_norm2));
-      continue;
-    }
-    const bool current_magnified = sigma > 1.0;
-    const auto taps = MagnifyTaps(H, current_magnified ? sigma : 1.0 / sigma, g.elevation_model);
-    const auto& magnified = current_magnified ? cur : snap;
-    const auto& other = current_magnified ? snap : cur;
-    Side folded = Fold(other, W, taps);
-    folded.norms = Plain(other, W, H, &sides.max_norm2).norms;
-    Side kept = Plain(magnified, W, folded.rows, nullptr);
-    kept.norms = MagnifiedNorms(magnified, W, taps, sides.max_norm2);
-    if (current_magnified) {
-      sides.a.push_back(std::move(folded));
-      sides.b.push_back(std::move(kept));
-    } else {
-      sides.a.push_back(std::move(kept));
-      sides.b.push_back(std::move(folded));
-    }
-  }
-  return sides;
+  RoleSides a = MakeRoleSides(snapshot, ViewRole::kSnapshot, g);
+  RoleSides b = MakeRoleSides(current, ViewRole::kCurrent, g);
+  return {std::move(a.scales), std::move(b.scales), std::max(a.max_norm2, b.max_norm2)};
 }
 
 // Plain scalar loops over (s, i, j) in natural order; the dot product as fused multiply-adds in
@@ -171,44 +182,29 @@ void BuildReference(const ScaleSides& sides, const MinWarpOptions& options, floa
 // The fast build works on columns permuted into the table's order: column i = k·q + r sits at
 // [u][r][k]. Side A has KA = RoundUp(n, 8) positions per (u, r) (zero padded), side B KB = 2n + 16
 // (cyclic), so that for fixed (r, d) the partners of k = 0, 1, 2 ... are consecutive.
-struct PermutedScale {
-  std::vector<float> a, b, na, nb;
-};
-
-PermutedScale Permute(const ScaleSides& sides, int s, int W, int q, int n) {
-  const int KA = RoundUp(n, 8), KB = 2 * n + 16;
-  const Side& A = sides.a[s];
-  const Side& B = sides.b[s];
-  const int H = A.rows;
-  PermutedScale p;
-  p.a.assign(size_t(H) * q * KA, 0.0f);
-  p.b.assign(size_t(H) * q * KB, 0.0f);
-  p.na.assign(size_t(q) * KA, 0.0f);
-  p.nb.assign(size_t(q) * KB, 0.0f);
-  // Cyclic continuation of a B row: positions n .. KB-1 repeat 0 .. KB-n-1.
-  auto extend = [n, KB](float* row) {
-    for (int k = n; k < KB; ++k) row[k] = row[k - n];
+PreparedView::Scale Permute(const Side& side, ViewRole role, int W, int q, int n) {
+  const bool cyclic = role == ViewRole::kCurrent;
+  const int K = cyclic ? 2 * n + 16 : RoundUp(n, 8);
+  PreparedView::Scale p;
+  p.rows = side.rows;
+  p.values.assign(size_t(side.rows) * q * K, 0.0f);
+  p.norms.assign(size_t(q) * K, 0.0f);
+  // Cyclic continuation of a B row: positions n .. K-1 repeat 0 .. K-n-1.
+  auto extend = [n, K, cyclic](float* row) {
+    if (cyclic)
+      for (int k = n; k < K; ++k) row[k] = row[k - n];
   };
   for (int r = 0; r < q; ++r) {
-    float* pna = &p.na[size_t(r) * KA];
-    float* pnb = &p.nb[size_t(r) * KB];
-    for (int k = 0, c = r; k < n; ++k, c += q) {
-      pna[k] = A.norms[c];
-      pnb[k] = B.norms[c];
-    }
-    extend(pnb);
+    float* pn = &p.norms[size_t(r) * K];
+    for (int k = 0, c = r; k < n; ++k, c += q) pn[k] = side.norms[c];
+    extend(pn);
   }
-  for (int u = 0; u < H; ++u) {
-    const float* a = &A.v[size_t(u) * W];
-    const float* b = &B.v[size_t(u) * W];
+  for (int u = 0; u < side.rows; ++u) {
+    const float* v = &side.v[size_t(u) * W];
     for (int r = 0; r < q; ++r) {
-      float* pa = &p.a[(size_t(u) * q + r) * KA];
-      float* pb = &p.b[(size_t(u) * q + r) * KB];
-      for (int k = 0, c = r; k < n; ++k, c += q) {
-        pa[k] = a[c];
-        pb[k] = b[c];
-      }
-      extend(pb);
+      float* pv = &p.values[(size_t(u) * q + r) * K];
+      for (int k = 0, c = r; k < n; ++k, c += q) pv[k] = v[c];
+      extend(pv);
     }
   }
   return p;
@@ -217,7 +213,8 @@ PermutedScale Permute(const ScaleSides& sides, int s, int W, int q, int n) {
 // One block of the fast build: rows (s, d_t = dr + q·(g0 + t), r) for t < count, positions
 // kb .. kb+7. Partner of position k in row d_t is B position k + e0 + g0 + t of residue rr.
 struct BlockArgs {
-  const PermutedScale* p;
+  const PreparedView::Scale* pa;  // side A (snapshot) of the scale
+  const PreparedView::Scale* pb;  // side B (current)
   int H, q, KA, KB, r, rr, e0, g0, kb, count;
   float w, w1, units;
 };
@@ -225,13 +222,13 @@ struct BlockArgs {
 void BlockPortable(const BlockArgs& x, int16_t* const* rows) {
   float acc[8][8] = {};
   for (int u = 0; u < x.H; ++u) {
-    const float* a = &x.p->a[(size_t(u) * x.q + x.r) * x.KA + x.kb];
-    const float* b = &x.p->b[(size_t(u) * x.q + x.rr) * x.KB + x.kb + x.e0 + x.g0];
+    const float* a = &x.pa->values[(size_t(u) * x.q + x.r) * x.KA + x.kb];
+    const float* b = &x.pb->values[(size_t(u) * x.q + x.rr) * x.KB + x.kb + x.e0 + x.g0];
     for (int t = 0; t < 8; ++t)
       for (int l = 0; l < 8; ++l) acc[t][l] = std::fma(a[l], b[t + l], acc[t][l]);
   }
-  const float* na = &x.p->na[size_t(x.r) * x.KA + x.kb];
-  const float* nb = &x.p->nb[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
+  const float* na = &x.pa->norms[size_t(x.r) * x.KA + x.kb];
+  const float* nb = &x.pb->norms[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
   for (int t = 0; t < x.count; ++t)
     for (int l = 0; l < 8; ++l) rows[t][x.kb + l] = internal::QuantizedJ2(na[l], nb[t + l], acc[t][l], x.w, x.w1, x.units);
 }
@@ -240,8 +237,8 @@ void BlockPortable(const BlockArgs& x, int16_t* const* rows) {
 MEANDER_TARGET_AVX2 void BlockAvx2(const BlockArgs& x, int16_t* const* rows) {
   __m256 acc0 = _mm256_setzero_ps(), acc1 = acc0, acc2 = acc0, acc3 = acc0, acc4 = acc0, acc5 = acc0, acc6 = acc0,
          acc7 = acc0;
-  const float* a = &x.p->a[size_t(x.r) * x.KA + x.kb];
-  const float* b = &x.p->b[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
+  const float* a = &x.pa->values[size_t(x.r) * x.KA + x.kb];
+  const float* b = &x.pb->values[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
   const size_t sa = size_t(x.q) * x.KA, sb = size_t(x.q) * x.KB;
   // Fused multiply-adds in row order, as in the scalar loops: the same bits.
   for (int u = 0; u < x.H; ++u, a += sa, b += sb) {
@@ -256,8 +253,8 @@ MEANDER_TARGET_AVX2 void BlockAvx2(const BlockArgs& x, int16_t* const* rows) {
     acc7 = _mm256_fmadd_ps(va, _mm256_loadu_ps(b + 7), acc7);
   }
   const __m256 acc[8] = {acc0, acc1, acc2, acc3, acc4, acc5, acc6, acc7};
-  const __m256 na = _mm256_loadu_ps(&x.p->na[size_t(x.r) * x.KA + x.kb]);
-  const float* nb = &x.p->nb[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
+  const __m256 na = _mm256_loadu_ps(&x.pa->norms[size_t(x.r) * x.KA + x.kb]);
+  const float* nb = &x.pb->norms[size_t(x.rr) * x.KB + x.kb + x.e0 + x.g0];
   const __m256 w = _mm256_set1_ps(x.w), w1 = _mm256_set1_ps(x.w1), units = _mm256_set1_ps(x.units);
   const __m256 zero = _mm256_setzero_ps(), cap = _mm256_set1_ps(32767.0f), half = _mm256_set1_ps(0.5f);
   for (int t = 0; t < x.count; ++t) {
@@ -280,14 +277,13 @@ MEANDER_TARGET_AVX2 void BlockAvx2(const BlockArgs& x, int16_t* const* rows) {
 }
 #endif
 
-void BuildFast(const ScaleSides& sides, const MinWarpOptions& options, float units_per_j2, bool avx2,
-               ScalePlaneStack& out) {
-  const int W = out.width(), q = out.cols_per_alpha(), n = out.steps_alpha(), R = out.row_length();
+void BuildFast(const PreparedView& a, const PreparedView& b, const MinWarpOptions& options, float units_per_j2,
+               bool avx2, ScalePlaneStack& out) {
+  const int q = out.cols_per_alpha(), n = out.steps_alpha(), R = out.row_length();
   const int KA = RoundUp(n, 8), KB = 2 * n + 16;
   for (int s = 0; s < out.num_scales(); ++s) {
-    const PermutedScale p = Permute(sides, s, W, q, n);
-    BlockArgs x{&p, sides.a[s].rows, q, KA, KB, 0, 0, 0, 0, 0, 0, static_cast<float>(options.w),
-                static_cast<float>(1.0 - options.w), units_per_j2};
+    BlockArgs x{&a.scales[s], &b.scales[s], a.scales[s].rows, q, KA, KB, 0, 0, 0, 0, 0, 0,
+                static_cast<float>(options.w), static_cast<float>(1.0 - options.w), units_per_j2};
     for (int r = 0; r < q; ++r) {
       for (int dr = 0; dr < q; ++dr) {
         x.r = r;
@@ -424,23 +420,64 @@ void CheckMinWarpInput(const Panorama& snapshot, const Panorama& current, const 
                          std::to_string(options.steps_psi));
 }
 
+namespace {
+
+std::shared_ptr<const MinWarpGeometry> MatchingGeometry(int width, const MinWarpOptions& options,
+                                                        std::shared_ptr<const MinWarpGeometry> geometry) {
+  if (!geometry || geometry->width != width || geometry->steps_alpha != options.steps_alpha ||
+      geometry->steps_psi != options.steps_psi || geometry->elevation_model != options.elevation_model)
+    geometry = BuildMinWarpGeometry(width, options);
+  return geometry;
+}
+
+// J² never exceeds the larger squared column norm (eq. 2 with non-negative pixels), so this
+// unit never saturates; an all-black pair gives an all-zero table.
+float UnitsPerJ2(double max_norm2) { return max_norm2 > 0 ? 32767.0f / static_cast<float>(max_norm2) : 0.0f; }
+double J2PerUnit(float units_per_j2) { return units_per_j2 > 0 ? double(1.0f / units_per_j2) : 0.0; }
+
+}  // namespace
+
+std::shared_ptr<const PreparedView> PrepareView(const Panorama& image, ViewRole role, const MinWarpOptions& options,
+                                                std::shared_ptr<const MinWarpGeometry> geometry) {
+  CheckMinWarpInput(image, image, options, "min-warping input");
+  auto view = std::make_shared<PreparedView>();
+  view->role = role;
+  view->width = image.width;
+  view->height = image.height;
+  view->geometry = MatchingGeometry(image.width, options, std::move(geometry));
+  const RoleSides sides = MakeRoleSides(image, role, *view->geometry);
+  view->max_norm2 = sides.max_norm2;
+  for (const Side& side : sides.scales)
+    view->scales.push_back(Permute(side, role, image.width, view->geometry->cols_per_alpha, options.steps_alpha));
+  return view;
+}
+
+void BuildScalePlanesInto(const PreparedView& snapshot, const PreparedView& current, const MinWarpOptions& options,
+                          ScalePlaneStack& out) {
+  if (snapshot.role != ViewRole::kSnapshot || current.role != ViewRole::kCurrent)
+    throw InputError("min-warping input", "prepared views", "the first must be prepared as the snapshot, the second as the current view");
+  if (snapshot.width != current.width || snapshot.height != current.height || snapshot.geometry != current.geometry ||
+      options.implementation == "reference")
+    throw InputError("min-warping input", "prepared views",
+                     "the two views must be of one size, prepared with one geometry, for the fast or portable build");
+  const float units_per_j2 = UnitsPerJ2(std::max(snapshot.max_norm2, current.max_norm2));
+  out.Reset(snapshot.width, snapshot.height, snapshot.geometry, J2PerUnit(units_per_j2));
+  BuildFast(snapshot, current, options, units_per_j2, options.implementation == "fast" && internal::CpuHasAvx2(), out);
+}
+
 void BuildScalePlanesInto(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
                           std::shared_ptr<const MinWarpGeometry> geometry, ScalePlaneStack& out) {
   CheckMinWarpInput(snapshot, current, options, "min-warping input");
-  if (!geometry || geometry->width != snapshot.width || geometry->steps_alpha != options.steps_alpha ||
-      geometry->steps_psi != options.steps_psi || geometry->elevation_model != options.elevation_model)
-    geometry = BuildMinWarpGeometry(snapshot.width, options);
-  const ScaleSides sides = MakeSides(snapshot, current, *geometry);
-  // J² never exceeds the larger squared column norm (eq. 2 with non-negative pixels), so this
-  // unit never saturates; an all-black pair gives an all-zero table.
-  const float units_per_j2 = sides.max_norm2 > 0 ? 32767.0f / static_cast<float>(sides.max_norm2) : 0.0f;
-  const double j2_per_unit = sides.max_norm2 > 0 ? double(1.0f / units_per_j2) : 0.0;
-  out.Reset(snapshot.width, snapshot.height, geometry, j2_per_unit);
+  geometry = MatchingGeometry(snapshot.width, options, std::move(geometry));
   if (options.implementation == "reference") {
+    const ScaleSides sides = MakeSides(snapshot, current, *geometry);
+    const float units_per_j2 = UnitsPerJ2(sides.max_norm2);
+    out.Reset(snapshot.width, snapshot.height, geometry, J2PerUnit(units_per_j2));
     BuildReference(sides, options, units_per_j2, out);
-  } else {
-    BuildFast(sides, options, units_per_j2, options.implementation == "fast" && internal::CpuHasAvx2(), out);
+    return;
   }
+  BuildScalePlanesInto(*PrepareView(snapshot, ViewRole::kSnapshot, options, geometry),
+                       *PrepareView(current, ViewRole::kCurrent, options, geometry), options, out);
 }
 
 ScalePlaneStack BuildScalePlanes(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,

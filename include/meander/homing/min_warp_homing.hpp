@@ -1,11 +1,15 @@
 #pragma once
 // Min-warping (paper §2) behind the particle filter's homing interface. Keeps the search
-// geometry of the last image width and the table memory between calls, so one call costs only
-// the table building and the search. Not thread-safe (one instance per thread).
+// geometry of the last image width and the table memory between calls, and the prepared halves
+// (PreparedView) of the images it saw last: the current view is paired with every landmark of a
+// step, and a map node's view is a landmark for several places on the next lane. So one call
+// costs only the dot products and the search. The results are those without the cache, to the
+// bit. Not thread-safe (one instance per thread).
 //
 // Result (see min_warp.hpp): home_angle = α − ψ + π (the paper's θ_H), compass = −ψ (the paper's
 // θ_C = θ_snapshot − θ_current), match_value = best sum of column distances [J² units].
 
+#include <deque>
 #include <memory>
 
 #include "meander/homing/homing_method.hpp"
@@ -29,6 +33,18 @@ class MinWarpHoming : public HomingMethod {
   const MinWarpOptions& options() const { return options_; }
 
  private:
+  // The prepared half of `image` in `role`, from the cache or made now (then cached).
+  std::shared_ptr<const PreparedView> Prepared(const std::shared_ptr<const Panorama>& image, ViewRole role);
+
+  struct CachedView {
+    std::shared_ptr<const Panorama> image;  // held, so that its address names it while cached
+    ViewRole role;
+    std::shared_ptr<const PreparedView> prepared;
+  };
+  // Most recently used first. About 0.25 MB a snapshot, 0.55 MB a current view at 360 x 30.
+  static constexpr size_t kCachedViews = 48;
+  std::deque<CachedView> cache_;
+
   MinWarpOptions options_;
   std::shared_ptr<const MinWarpGeometry> geometry_;
   ScalePlaneStack forward_, backward_;

@@ -108,6 +108,39 @@ class ScalePlaneStack {
 void CheckMinWarpInput(const Panorama& snapshot, const Panorama& current, const MinWarpOptions& options,
                        const std::string& source);
 
+// Which image of a pair a prepared view is: the snapshot (side A of the tables) or the current
+// view (side B).
+enum class ViewRole { kSnapshot, kCurrent };
+
+// One image's half of the tables: quantised, folded or cut for every scale, norms, permuted into
+// the fast build's layout. A pair's table depends on its two images only through these halves,
+// so an image prepared once can be paired many times, leaving each pair only its dot products:
+// a map node's view is a landmark for several places on the next lane, and the current view is
+// compared with every landmark of a correction step. Immutable once made.
+struct PreparedView {
+  struct Scale {
+    int rows = 0;               // rows compared at this scale
+    std::vector<float> values;  // rows x q x K, K = RoundUp(n, 8) (snapshot) or 2n + 16 (current, cyclic)
+    std::vector<float> norms;   // q x K
+  };
+  ViewRole role = ViewRole::kSnapshot;
+  int width = 0, height = 0;
+  std::shared_ptr<const MinWarpGeometry> geometry;
+  std::vector<Scale> scales;
+  double max_norm2 = 0.0;  // largest squared column norm as compared (sets the table's unit)
+};
+
+// Prepares one image for its role. `geometry` may be passed to reuse it (it is rebuilt when it
+// does not match). Throws InputError on bad input (CheckMinWarpInput with the image paired with
+// itself).
+std::shared_ptr<const PreparedView> PrepareView(const Panorama& image, ViewRole role, const MinWarpOptions& options,
+                                                std::shared_ptr<const MinWarpGeometry> geometry = nullptr);
+// The column distances of a prepared pair, the same table as from the two images (fast and
+// portable builds; options.implementation "reference" works on images only and throws here).
+// Throws InputError when the roles, sizes or geometries do not match.
+void BuildScalePlanesInto(const PreparedView& snapshot, const PreparedView& current, const MinWarpOptions& options,
+                          ScalePlaneStack& out);
+
 // The column distances for every scale (see above). `geometry` may be passed to reuse it (it
 // must match the width and options); otherwise it is built. options.implementation selects the
 // code; all give identical tables. Throws InputError on bad input (CheckMinWarpInput).
