@@ -280,6 +280,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"edge_pass_m", r.edge_pass.length_m},
         {"edge_pass_end", r.edge_pass.end},
         {"edge_pass_bumps", r.edge_pass.bumps},
+        {"edge_pass_wedges", r.edge_pass.wedges},
         {"relocalization_searches", RelocalizationJson(r.relocalizations)},
         {"collisions", r.collisions},
         {"planner_decisions", r.decisions.size()},
@@ -321,7 +322,8 @@ void RegisterCleanCommand(CLI::App& app) {
     }
     sum << "\n";
     sum << "edge pass along the walls: " << Fixed(r.edge_pass.length_m, 1) << " m, " << r.edge_pass.bumps
-        << " bumps, ended: " << r.edge_pass.end << "\n";
+        << " bumps, " << r.edge_pass.wedges << " times wedged (backed out, went round), ended: " << r.edge_pass.end
+        << "\n";
     if (!r.relocalizations.empty()) {
       const auto moved = std::count_if(r.relocalizations.begin(), r.relocalizations.end(),
                                        [](const planner::RelocalizationRecord& x) { return x.decision.pose.has_value(); });

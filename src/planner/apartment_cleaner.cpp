@@ -365,6 +365,7 @@ void ApartmentCleaner::EdgePass(
   int bumps = 0;
   bool stuck = false, lost = false;
   compass_disagreement_ = 0.0;
+  edge_pass_.wedges = 0;
   std::deque<double> recent_bumps;  // travelled [m] at each bump
   while (!OutOfTime() && travelled < config_.cleaner.edge_pass_length && bumps <= config_.cleaner.edge_pass_bumps) {
     const WheelOdometry odo = robot_.Step(follower.Step(robot_.ReadRanges(), bumped));
@@ -375,12 +376,22 @@ void ApartmentCleaner::EdgePass(
       ++transit_bumps_;
       recent_bumps.push_back(travelled);
       // Wedged (between a wall and a chair leg, say: bump after bump within a few centimetres):
-      // the pass ends here and the body backs out the way it came.
+      // back out the way it came and go round, or, at the last wedge, end the pass here.
       while (!recent_bumps.empty() && recent_bumps.front() < travelled - config_.cleaner.edge_stuck_distance)
         recent_bumps.pop_front();
       if (int(recent_bumps.size()) >= config_.cleaner.edge_stuck_bumps) {
-        stuck = true;
-        break;
+        if (++edge_pass_.wedges >= config_.cleaner.edge_wedges) {
+          stuck = true;
+          break;
+        }
+        recent_bumps.clear();
+        const std::vector<Eigen::Vector2d> back = Retrace(config_.cleaner.edge_wedge_retreat);
+        SetTransit(TransitPurpose::kRetreat);
+        if (back.size() >= 2) Follow(back, std::nullopt, on_cycle, &close_follower_);
+        SetMode(CleanerMode::kEdge);
+        follower.Bypass(config_.cleaner.edge_bypass_offset, config_.cleaner.edge_bypass_length);
+        bumped = robot_.Bumped();
+        continue;
       }
     }
     const double moved = 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));

@@ -17,6 +17,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 WallFollower::WallFollower(const WallFollowerOptions& options, double radius, double half_axle, double dt, WallSide side)
     : o_(options), radius_(radius), half_axle_(half_axle), dt_(dt), sign_(side == WallSide::kLeft ? 1.0 : -1.0) {}
 
+void WallFollower::Bypass(double offset, double distance) {
+  mode_ = WallFollowMode::kFollow;
+  tracking_ = false;
+  lost_ = rejected_ = 0;
+  turned_ = left_ = 0.0;
+  last_v_ = last_omega_ = 0.0;
+  offset_ = std::max(offset_, offset);
+  detour_ = std::max(detour_, distance);
+}
+
 double WallFollower::Beam(const RangeScan& scan, double bearing_deg, bool* hit) const {
   *hit = false;
   for (const RangeReading& r : scan.readings)

@@ -163,6 +163,40 @@ TEST(WallFollower, ABodyGrazingACupboardFrontGetsFreeInsteadOfBumpingOnTheSpot) 
   EXPECT_LE(worst, 3);
 }
 
+TEST(WallFollower, ABypassHoldsTheBodyFurtherOffForItsLengthThenCloseAgain) {
+  // Along the bottom wall of a long room, wall on the right; after 0.5 m a bypass of 0.15 m for
+  // 1 m (what the edge pass does after backing out of a wedge).
+  const world::FloorPlan plan = world::MakeRectangleRoom(6.0, 2.0, 2.5, 0.01);
+  const RobotGeometry geo;
+  const double opts_clearance = WallFollowerOptions{}.clearance;
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    sim::SimulatedRobot robot(
+        plan, geo, sim::SimulatedRobotOptions{}, {0.6, geo.radius() + opts_clearance, 0.0}, seed,
+        [&plan](const Pose2& p, Rng& rng) { return world::SimulateRangeScan(plan, p, {}, rng); }, nullptr);
+    WallFollower follower(WallFollowerOptions{}, geo.radius(), geo.half_axle, robot.CycleTime(), WallSide::kRight);
+    bool bumped = false, bypassed = false;
+    double travelled = 0.0;
+    double off_sum = 0.0, after_sum = 0.0;
+    int off_n = 0, after_n = 0;
+    for (int i = 0; i < 20000 && travelled < 3.2; ++i) {
+      if (!bypassed && travelled > 0.5) {
+        follower.Bypass(0.15, 1.0);
+        bypassed = true;
+      }
+      const WheelOdometry odo = robot.Step(follower.Step(robot.ReadRanges(), bumped));
+      bumped = robot.Bumped();
+      travelled += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+      const double gap = robot.true_path().back().y - geo.radius();
+      if (travelled > 1.0 && travelled < 1.5) off_sum += gap, ++off_n;  // settled, within the bypass
+      if (travelled > 2.6) after_sum += gap, ++after_n;                 // well after it
+    }
+    ASSERT_GT(off_n, 10);
+    ASSERT_GT(after_n, 10);
+    EXPECT_NEAR(off_sum / off_n, opts_clearance + 0.15, 0.03) << "seed " << seed;
+    EXPECT_LT(after_sum / after_n, 0.03) << "seed " << seed;
+  }
+}
+
 TEST(WallFollower, AnObstacleAheadTurnsAwayFromTheWallOnTheSpot) {
   const RobotGeometry geo;
   WallFollower f(WallFollowerOptions{}, geo.radius(), geo.half_axle, 0.1, WallSide::kRight);

@@ -169,8 +169,18 @@ struct ApartmentCleanerOptions {
   double edge_loop_radius = 0.3;     // [m] the loop is closed when the estimate is back this near the start
   double edge_loop_departure = 1.0;  // [m] ... after having been this far from it
   double edge_loop_overlap = 0.6;    // [m] and goes on this far past it
-  int edge_stuck_bumps = 6;          // this many bumps within edge_stuck_distance of travel: wedged, the pass ends
+  int edge_stuck_bumps = 6;          // this many bumps within edge_stuck_distance of travel: wedged
   double edge_stuck_distance = 0.3;  // [m]
+  // Wedged (between a wall and a chair leg, in a gap a hair narrower than the body), the body
+  // backs out edge_wedge_retreat along its trail and goes on round what wedged it, the wall
+  // followed edge_bypass_offset further off for edge_bypass_length; the pass ends only at the
+  // edge_wedges-th wedge. Before (session 12), the first wedge ended the pass, and with it the
+  // band along every wall after it (min-warping, 10 seeds: 4 of 10 apartment_a passes, at 5-72 m
+  // of about 90, those runs 80.5-90.4 % against 92.5-94.2 % for the closed loops).
+  int edge_wedges = 4;
+  double edge_wedge_retreat = 0.4;   // [m]
+  double edge_bypass_offset = 0.15;  // [m]
+  double edge_bypass_length = 1.0;   // [m]
   // [rad] the pass ends when the homing compass against the map nodes disagrees with the
   // estimate by this much on average (running mean over about 100 landmarks, each clipped at
   // 0.5 rad): the estimate is lost in the robot's own map, and a pass that cannot see its start
@@ -269,12 +279,16 @@ struct ApartmentCleanerOptions {
     v("edge_loop_radius", edge_loop_radius, 0.01, 10.0, "the edge pass ends when back this near its start [m] (0.3)");
     v("edge_loop_departure", edge_loop_departure, 0.0, 100.0, "... after having been this far from it [m] (1)");
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
-    v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that end the edge pass as wedged (6)");
+    v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that mean the edge pass is wedged (6)");
     v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0: counted, the default; 0.25 repeats less, misses more)");
     v("edge_map_updates", edge_map_updates, "the edge pass writes its range scans into the occupancy map (on)");
     v("edge_homing", edge_homing, "homing corrections on the edge pass (off: only measured, for the lost test and the relocalization)");
     v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.4)");
-    v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps end the pass [m] (0.3)");
+    v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps mean wedged [m] (0.3)");
+    v("edge_wedges", edge_wedges, 1, 1000, "the edge pass ends at this many wedges; before, it backs out and goes round (4)");
+    v("edge_wedge_retreat", edge_wedge_retreat, 0.0, 5.0, "backed out along the trail when wedged [m] (0.4)");
+    v("edge_bypass_offset", edge_bypass_offset, 0.0, 1.0, "after a wedge the wall is followed this much further off [m] (0.15)");
+    v("edge_bypass_length", edge_bypass_length, 0.0, 20.0, "... for this far [m] (1)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -348,6 +362,7 @@ struct DecisionSnapshot {
 struct EdgePassRecord {
   double length_m = 0.0;  // [m] driven along walls (odometry)
   int bumps = 0;
+  int wedges = 0;  // times wedged; the pass backed out and went round, or ended at the last
   std::string end = "not run";  // loop_closed, lost, wedged, bumps, length, time, no_way_to_dock, no_wall
 };
 

@@ -94,6 +94,10 @@ class WallFollower {
 
   WallFollowMode mode() const { return mode_; }
 
+  // Starts afresh (the body was moved by something else: backed out of a wedge), the wall
+  // followed `offset` further off for the next `distance` of travel: round what wedged it.
+  void Bypass(double offset, double distance);
+
  private:
   struct Line {
     bool valid = false;
