@@ -300,17 +300,25 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
 void ApartmentCleaner::MaybeRelocalize() {
   const RelocalizationOptions& o = config_.relocalization;
   // Without a match ratio (the noise model) a search could not tell one place from another.
-  if (!o.enabled || !homing_.HasMatchRatio() || way_travelled_ - last_search_at_ < o.search_spacing) return;
+  if (!o.enabled || !homing_.HasMatchRatio()) return;
+  if (search_spacing_now_ <= 0.0) search_spacing_now_ = o.search_spacing;
   const std::optional<double> share = homing_validity_.ValidShare(way_travelled_, o.min_attempts);
+  if (share && *share >= o.lost_valid_share) search_spacing_now_ = o.search_spacing;  // homing works again
+  if (way_travelled_ - last_search_at_ < search_spacing_now_) return;
   if (!share || *share >= o.lost_valid_share) return;
   last_search_at_ = way_travelled_;
   const homing::View view = robot_.CaptureView();
-  const std::vector<PlaceMatch> matches = MatchPlaces(map_, homing_, view, SpacedNodes(map_, o.node_spacing));
+  const std::vector<int> nodes = ShortlistBySignature(map_, view, SpacedNodes(map_, o.node_spacing), o.shortlist);
+  const std::vector<PlaceMatch> matches = MatchPlaces(map_, homing_, view, nodes);
   RelocalizationRecord rec;
   rec.time_s = robot_.Now();
   rec.valid_share = *share;
   rec.decision = DecideRelocalization(map_, matches, filter_.Estimate(), o);
   relocalization_records_.push_back(rec);
+  // Nothing distinct anywhere: the views here match nothing (under a table, say), whether or not
+  // the estimate is right; searching again every few metres would find nothing again.
+  search_spacing_now_ = rec.decision.best_ratio > o.max_ratio ? std::min(2.0 * search_spacing_now_, o.max_spacing)
+                                                              : o.search_spacing;
   if (!rec.decision.pose) return;
   filter_.SetCloud(CloudAround(*rec.decision.pose, filter_.cloud().size(), o, rng_));
   homing_validity_.Clear();

@@ -1,9 +1,11 @@
 #include "meander/planner/relocalization.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "meander/core/angles.hpp"
+#include "meander/homing/place_signature.hpp"
 
 namespace meander::planner {
 
@@ -16,6 +18,21 @@ std::vector<int> SpacedNodes(const topomap::TopoMetricMap& map, double spacing) 
     if (!near) kept.push_back(id);
   }
   return kept;
+}
+
+std::vector<int> ShortlistBySignature(const topomap::TopoMetricMap& map, const homing::View& current,
+                                      const std::vector<int>& node_ids, int count) {
+  if (count <= 0 || count >= int(node_ids.size()) || !current.image) return node_ids;
+  const std::vector<float> here = homing::PlaceSignature(*current.image);
+  std::vector<std::pair<double, int>> ranked;
+  for (int id : node_ids) {
+    const auto& image = map.node(id).view.image;
+    if (image) ranked.push_back({homing::SignatureDistance(homing::PlaceSignature(*image), here), id});
+  }
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<int> out;
+  for (int k = 0; k < count && k < int(ranked.size()); ++k) out.push_back(ranked[k].second);
+  return out;
 }
 
 std::vector<PlaceMatch> MatchPlaces(const topomap::TopoMetricMap& map, homing::HomingMethod& homing,

@@ -48,6 +48,12 @@ TEST(Relocalization, TheBestMatchElsewhereInTheMapMovesTheEstimateThere) {
   for (const PlaceMatch& m : matches) best = m.ratio < best->ratio ? &m : best;
   EXPECT_EQ(w.map.node(best->node_id).part_id, 0) << "the best match is in the room the robot is in";
 
+  // The signature shortlist keeps the room the robot is in.
+  const std::vector<int> shortlist = ShortlistBySignature(w.map, here, SpacedNodes(w.map, 0.1), 3);
+  ASSERT_EQ(shortlist.size(), 3u);
+  for (int id : shortlist) EXPECT_EQ(w.map.node(id).part_id, 0) << "node " << id;
+  EXPECT_EQ(ShortlistBySignature(w.map, here, {4, 1}, 0), (std::vector<int>{4, 1})) << "0: all, as given";
+
   RelocalizationOptions o;
   const Pose2 lost(5.1, 0.1, 0.6);  // the estimate in room B
   const std::optional<Pose2> found = DecideRelocalization(w.map, matches, lost, o).pose;

@@ -32,8 +32,19 @@ struct RelocalizationOptions {
   double window = 2.0;            // [m] the homing results of this much travel are judged
   int min_attempts = 8;           // ... when there are at least this many of them
   double lost_valid_share = 0.25; // a search when fewer of them than this were measurements
-  double search_spacing = 3.0;    // [m] travel between two searches at least
+  double search_spacing = 3.0;    // [m] travel between two searches at least; doubled after a
+                                  // search that found no place distinct enough (max_ratio), up
+                                  // to max_spacing, and back to this once homing works again or
+                                  // a search finds one. Measured: a family-apartment run
+                                  // searched every 5 m for 15 minutes with its estimate 0.1 m
+                                  // off, among views that match nothing (best ratios 0.76-0.79).
+  double max_spacing = 24.0;      // [m]
   double node_spacing = 0.4;      // [m] the search compares with one map node per this
+  // ... and of those only the `shortlist` whose rotation-invariant signatures are nearest the
+  // current view's (homing/place_signature.hpp); 0: all. A full min-warping search costs 16 ms a
+  // node: a family-apartment search over its 450 spaced nodes took 7 s of wall time, and runs
+  // made up to 22 of them (session 13).
+  int shortlist = 48;
   double max_ratio = 0.6;         // the best match must have a match ratio at most this
   double ratio_margin = 0.1;      // ... and this much below the best within local_radius of the estimate
   double local_radius = 1.0;      // [m]
@@ -47,8 +58,10 @@ struct RelocalizationOptions {
     v("window", window, 0.1, 100.0, "travel whose homing results are judged [m] (2)");
     v("min_attempts", min_attempts, 1, 100000, "homing results needed in the window (8)");
     v("lost_valid_share", lost_valid_share, 0.0, 1.0, "a search when fewer of them were measurements (0.25)");
-    v("search_spacing", search_spacing, 0.0, 1000.0, "travel between two searches at least [m] (3)");
+    v("search_spacing", search_spacing, 0.0, 1000.0, "travel between two searches at least [m] (3; doubled after a fruitless one)");
+    v("max_spacing", max_spacing, 0.0, 10000.0, "largest spacing after fruitless searches [m] (24)");
     v("node_spacing", node_spacing, 0.05, 10.0, "one map node per this is compared [m] (0.4)");
+    v("shortlist", shortlist, 0, 100000, "... and of those the nearest this many by place signature; 0: all (48)");
     v("max_ratio", max_ratio, 0.0, 1.0, "largest match ratio of a place found (0.6)");
     v("ratio_margin", ratio_margin, 0.0, 1.0, "... and this much below the best near the estimate (0.1)");
     v("local_radius", local_radius, 0.0, 100.0, "what counts as near the estimate [m] (1)");
@@ -60,6 +73,12 @@ struct RelocalizationOptions {
 
 // One map node per `spacing` (greedy in id order: deterministic), the nodes a search compares.
 std::vector<int> SpacedNodes(const topomap::TopoMetricMap& map, double spacing);
+
+// Of node_ids, the `count` whose views' place signatures are nearest the current view's, nearest
+// first (ties by id: deterministic); all of them when count is 0 or not smaller. Nodes without an
+// image are left out.
+std::vector<int> ShortlistBySignature(const topomap::TopoMetricMap& map, const homing::View& current,
+                                      const std::vector<int>& node_ids, int count);
 
 struct PlaceMatch {
   int node_id = -1;
