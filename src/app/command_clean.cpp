@@ -244,6 +244,9 @@ void RegisterCleanCommand(CLI::App& app) {
         {"cleaned_m2", r.truth.cleaned_m2},
         {"missed_m2", r.truth.missed_m2},
         {"missed_edge_m2", r.truth.missed_edge_m2},
+        {"behind_tight_gaps_m2", r.truth.behind_tight_gap_m2},
+        {"missed_behind_tight_gaps_m2", r.truth.missed_tight_m2},
+        {"tight_gap_margin_m", c.coverage.tight_margin},
         {"path_length_m", r.path_length_m},
         {"transit_length_m", r.transit_length_m},
         {"transit_share", transit_share},
@@ -305,6 +308,11 @@ void RegisterCleanCommand(CLI::App& app) {
         << " m^2 cleanable floor (missed " << Fixed(r.truth.missed_m2, 2) << " m^2, " << Fixed(r.truth.missed_edge_m2, 2)
         << " of it within " << Fixed(eval::kEdgeBand, 2) << " m of an obstacle), repeated "
         << Fixed(100 * r.truth.repeated, 1) << " %; the robot believes " << Fixed(100 * r.belief.coverage, 1) << " %\n";
+    if (c.coverage.tight_margin > 0.0 && r.truth.cleanable_m2 > 0.0)
+      sum << "of the cleanable floor, " << Fixed(r.truth.behind_tight_gap_m2, 2) << " m^2 ("
+          << Fixed(100 * r.truth.behind_tight_gap_m2 / r.truth.cleanable_m2, 1) << " %) lies behind gaps the body passes with less than "
+          << Fixed(c.coverage.tight_margin, 2) << " m to spare each side; " << Fixed(r.truth.missed_tight_m2, 2)
+          << " m^2 of it missed\n";
     sum << r.parts.size() << " parts, " << r.nodes << " map nodes, path " << Fixed(r.path_length_m, 1)
         << " m (transit " << Fixed(100 * transit_share, 1) << " %), " << r.turns << " turns, "
         << Fixed(r.sim_time_s / 60.0, 1) << " min simulated in " << Fixed(r.wall_time_s, 1) << " s\n";

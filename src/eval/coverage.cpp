@@ -21,28 +21,29 @@ occupancy::GridGeometry ToOccupancyGeometry(const world::GridGeometry& g) {
   return o;
 }
 
-CleanableFloor ComputeCleanableFloor(const world::FloorPlan& plan, const Pose2& dock, const CoverageOptions& o) {
-  CleanableFloor f;
-  const occupancy::GridGeometry g = ToOccupancyGeometry(plan.grid);
-  f.geometry = g;
-  std::vector<uint8_t> blocked(g.size());
-  for (size_t i = 0; i < blocked.size(); ++i) blocked[i] = plan.BlocksBelow(i, o.robot_height);
-  const std::vector<float> dist = occupancy::DistanceToMask(g, blocked);
+namespace {
+
+// Collision-free centres for a body of `radius`, 4-connected to the dock's cell (or the nearest
+// such centre within 0.1 m of the dock). Empty mask when there is none; *dock_valid tells whether
+// the dock's own cell was one.
+std::vector<uint8_t> ReachableCentres(const occupancy::GridGeometry& g, const std::vector<uint8_t>& blocked,
+                                      const std::vector<float>& dist, const Pose2& dock, double radius,
+                                      bool* dock_valid) {
   std::vector<uint8_t> valid(g.size(), 0);
   for (int r = 0; r < g.height; ++r)
     for (int c = 0; c < g.width; ++c) {
       // Outside the grid counts as blocking too (the simulator never lets the robot leave it).
       const double to_edge = g.resolution * std::min({c, r, g.width - 1 - c, g.height - 1 - r});
       const size_t i = g.Index(c, r);
-      valid[i] = !blocked[i] && dist[i] - 0.5 * g.resolution >= o.robot_radius && to_edge >= o.robot_radius;
+      valid[i] = !blocked[i] && dist[i] - 0.5 * g.resolution >= radius && to_edge >= radius;
     }
-  // Flood fill (4-connected) from the dock's cell, or the nearest valid cell within 0.1 m.
   int dc = 0, dr = 0;
   g.CellOf(dock.x, dock.y, &dc, &dr);
   size_t seed = g.size();
+  *dock_valid = false;
   if (g.Contains(dc, dr) && valid[g.Index(dc, dr)]) {
     seed = g.Index(dc, dr);
-    f.dock_reachable = true;
+    *dock_valid = true;
   } else {
     const int k = int(std::ceil(0.1 / g.resolution));
     double best = 1e300;
@@ -56,11 +57,10 @@ CleanableFloor ComputeCleanableFloor(const world::FloorPlan& plan, const Pose2& 
         }
       }
   }
-  f.centre_reachable.assign(g.size(), 0);
-  f.cleanable.assign(g.size(), 0);
-  if (seed == g.size()) return f;
+  std::vector<uint8_t> reached(g.size(), 0);
+  if (seed == g.size()) return reached;
   std::vector<size_t> stack = {seed};
-  f.centre_reachable[seed] = 1;
+  reached[seed] = 1;
   while (!stack.empty()) {
     const size_t i = stack.back();
     stack.pop_back();
@@ -70,12 +70,27 @@ CleanableFloor ComputeCleanableFloor(const world::FloorPlan& plan, const Pose2& 
       const int nc = c + d[0], nr = r + d[1];
       if (!g.Contains(nc, nr)) continue;
       const size_t j = g.Index(nc, nr);
-      if (valid[j] && !f.centre_reachable[j]) {
-        f.centre_reachable[j] = 1;
+      if (valid[j] && !reached[j]) {
+        reached[j] = 1;
         stack.push_back(j);
       }
     }
   }
+  return reached;
+}
+
+}  // namespace
+
+CleanableFloor ComputeCleanableFloor(const world::FloorPlan& plan, const Pose2& dock, const CoverageOptions& o) {
+  CleanableFloor f;
+  const occupancy::GridGeometry g = ToOccupancyGeometry(plan.grid);
+  f.geometry = g;
+  std::vector<uint8_t> blocked(g.size());
+  for (size_t i = 0; i < blocked.size(); ++i) blocked[i] = plan.BlocksBelow(i, o.robot_height);
+  const std::vector<float> dist = occupancy::DistanceToMask(g, blocked);
+  f.centre_reachable = ReachableCentres(g, blocked, dist, dock, o.robot_radius, &f.dock_reachable);
+  f.cleanable.assign(g.size(), 0);
+  f.behind_tight_gap.assign(g.size(), 0);
   const std::vector<float> to_centre = occupancy::DistanceToMask(g, f.centre_reachable);
   for (size_t i = 0; i < g.size(); ++i) {
     f.cleanable[i] = !blocked[i] && to_centre[i] <= 0.5 * o.port_width + 1e-9;
@@ -83,18 +98,34 @@ CleanableFloor ComputeCleanableFloor(const world::FloorPlan& plan, const Pose2& 
   }
   f.cleanable_m2 = f.cleanable_cells * g.cell_area();
   f.obstacle_distance = dist;
+  // The same for a body tight_margin wider: cleanable floor farther beyond what that body still
+  // cleans than the margin explains lies behind a gap the real body passes with less than
+  // tight_margin to spare. The margin explains up to √2 of itself (in a corner) and half a cell.
+  if (o.tight_margin > 0.0 && f.cleanable_cells > 0) {
+    bool unused = false;
+    const std::vector<float> to_wide = occupancy::DistanceToMask(
+        g, ReachableCentres(g, blocked, dist, dock, o.robot_radius + o.tight_margin, &unused));
+    const double explained = 0.5 * o.port_width + std::sqrt(2.0) * o.tight_margin + 0.5 * g.resolution;
+    size_t tight = 0;
+    for (size_t i = 0; i < g.size(); ++i) {
+      f.behind_tight_gap[i] = f.cleanable[i] && to_wide[i] > explained + 1e-9;
+      tight += f.behind_tight_gap[i];
+    }
+    f.behind_tight_gap_m2 = tight * g.cell_area();
+  }
   return f;
 }
 
 CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::PortCoverage& cleaned) {
   assert(cleaned.passes().size() == floor.cleanable.size());
   CoverageReport rep;
-  size_t in = 0, repeated = 0, outside = 0, missed_edge = 0;
+  size_t in = 0, repeated = 0, outside = 0, missed_edge = 0, missed_tight = 0;
   const auto& passes = cleaned.passes();
   const double edge = kEdgeBand + 0.5 * floor.geometry.resolution;
   for (size_t i = 0; i < passes.size(); ++i) {
     if (passes[i] == 0) {
       missed_edge += floor.cleanable[i] && !floor.obstacle_distance.empty() && floor.obstacle_distance[i] <= edge;
+      missed_tight += !floor.behind_tight_gap.empty() && floor.behind_tight_gap[i];
       continue;
     }
     if (floor.cleanable[i]) {
@@ -110,6 +141,8 @@ CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::Po
   rep.cleaned_outside_m2 = outside * a;
   rep.missed_m2 = (floor.cleanable_cells - in) * a;
   rep.missed_edge_m2 = missed_edge * a;
+  rep.behind_tight_gap_m2 = floor.behind_tight_gap_m2;
+  rep.missed_tight_m2 = missed_tight * a;
   rep.coverage = floor.cleanable_cells ? double(in) / double(floor.cleanable_cells) : 0.0;
   rep.repeated = in ? double(repeated) / double(in) : 0.0;
   return rep;

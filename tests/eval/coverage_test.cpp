@@ -55,6 +55,34 @@ TEST(Coverage, ARoomBehindAClosedWallIsNotCleanableButThroughAnEightyCentimetreD
   }
 }
 
+TEST(Coverage, TheRoomBehindADoorAHairWiderThanTheBodyIsCleanableButCountedAsBehindATightGap) {
+  // Two 3 m x 3 m rooms; the door is 0.8 m, or 0.36 m (0.015 m to spare each side of the 0.33 m
+  // body, less than the 0.02 m tight margin).
+  for (double door : {0.8, 0.36}) {
+    world::FloorPlan plan = world::MakeRectangleRoom(6.0, 3.0, 2.5, 0.02);
+    world::SetCellsInRect(plan, {2.96, 0.0}, {3.04, 3.0}, world::CellClass::kOccupied);
+    world::SetCellsInRect(plan, {2.96, 1.5 - 0.5 * door}, {3.04, 1.5 + 0.5 * door}, world::CellClass::kFree);
+    world::RebuildSpans(plan);
+    const CleanableFloor f = ComputeCleanableFloor(plan, {1.0, 1.5, 0.0}, {});
+    int c = 0, r = 0;
+    f.geometry.CellOf(4.5, 1.5, &c, &r);
+    const size_t beyond = f.geometry.Index(c, r);
+    f.geometry.CellOf(1.5, 1.5, &c, &r);
+    const size_t here = f.geometry.Index(c, r);
+    EXPECT_EQ(f.cleanable[beyond], 1) << "door " << door;
+    EXPECT_EQ(f.behind_tight_gap[here], 0) << "door " << door;
+    EXPECT_EQ(f.behind_tight_gap[beyond], door < 0.5 ? 1 : 0) << "door " << door;
+    if (door < 0.5) {
+      EXPECT_NEAR(f.behind_tight_gap_m2, 8.7, 0.4);  // the room beyond, about
+    } else {
+      EXPECT_EQ(f.behind_tight_gap_m2, 0.0);
+    }
+    // Nothing cleaned: all of it missed.
+    const CoverageReport rep = EvaluateCoverage(f, occupancy::PortCoverage(f.geometry, 0.3));
+    EXPECT_DOUBLE_EQ(rep.missed_tight_m2, f.behind_tight_gap_m2);
+  }
+}
+
 TEST(Coverage, CoverageNeverAboveTheCleanableFloorAndCollisionFreePathsCleanOnlyCleanableCells) {
   const world::FloorPlan plan = world::MakeRectangleRoom(3.0, 2.14, 2.5, 0.02);
   const CleanableFloor f = ComputeCleanableFloor(plan, {0.2, 0.2, 0.0}, {});

@@ -23,6 +23,10 @@ struct CoverageOptions {
   double port_width = 0.3;     // [m] suction port (DESIGN.md §5: 0.3 m = the lane distance)
   double robot_radius = 0.165;  // [m] body (paper §5.1)
   double robot_height = 0.10;   // [m] furniture reaching below this blocks the body (§5.1)
+  // [m] Reported apart (not a change of the cleanable floor): the cleanable floor reachable only
+  // through gaps the body passes with less than this to spare each side, between chair legs, say
+  // (0.34 m for a 0.33 m body). 0: not computed.
+  double tight_margin = 0.02;
 };
 
 occupancy::GridGeometry ToOccupancyGeometry(const world::GridGeometry& g);
@@ -34,6 +38,10 @@ struct CleanableFloor {
   std::vector<float> obstacle_distance;  // [m] cell centre to the nearest blocking cell's centre
   size_t cleanable_cells = 0;
   double cleanable_m2 = 0.0;
+  // Cleanable, but not within port_width/2 + tight_margin of a centre reachable by a body
+  // tight_margin wider: behind a gap with less than tight_margin to spare (a subset of cleanable).
+  std::vector<uint8_t> behind_tight_gap;
+  double behind_tight_gap_m2 = 0.0;
   bool dock_reachable = false;  // false: the dock itself is not a collision-free centre
 };
 
@@ -53,6 +61,10 @@ struct CoverageReport {
   // Of missed_m2, the floor within kEdgeBand of an obstacle (a body hugging walls and furniture
   // gets it; lanes and paths at a planning margin do not) and the rest (open floor missed).
   double missed_edge_m2 = 0.0;
+  // Cleanable floor behind gaps with less than CoverageOptions::tight_margin to spare, and the part
+  // of missed_m2 that lies there.
+  double behind_tight_gap_m2 = 0.0;
+  double missed_tight_m2 = 0.0;
 };
 
 constexpr double kEdgeBand = 0.1;  // [m] from the obstacle's square
