@@ -8,6 +8,8 @@
 #include <benchmark/benchmark.h>
 
 #include "meander/homing/min_warp.hpp"
+#include "meander/homing/min_warp_homing.hpp"
+#include "meander/homing/place_signature.hpp"
 #include "testing/circular_room.hpp"
 
 namespace meander::homing {
@@ -82,6 +84,59 @@ void HomePair(benchmark::State& state, bool windowed) {
 void BM_HomePairWindow(benchmark::State& state) { HomePair(state, true); }
 void BM_HomePairFull(benchmark::State& state) { HomePair(state, false); }
 
+// The pair from its two prepared halves (PreparedView): what MinWarpHoming pays when both views
+// are in its cache, the dot products alone.
+void BM_BuildScalePlanesPrepared(benchmark::State& state) {
+  const Pair p = MakePair(static_cast<int>(state.range(0)));
+  const MinWarpOptions o = Options(static_cast<int>(state.range(1)));
+  const auto geometry = BuildMinWarpGeometry(360, o);
+  const auto a = PrepareView(p.snapshot, ViewRole::kSnapshot, o, geometry);
+  const auto b = PrepareView(p.current, ViewRole::kCurrent, o, geometry);
+  ScalePlaneStack stack;
+  for (auto _ : state) {
+    BuildScalePlanesInto(*a, *b, o, stack);
+    benchmark::DoNotOptimize(stack.Row(0, 0, 0));
+  }
+  state.SetLabel(kImpl[state.range(1)]);
+}
+
+// A step of the particle filter with min-warping: one current view against three landmarks, each
+// landmark's view already seen once (in the cache), the window search; per landmark.
+void BM_MinWarpHomingThreeLandmarks(benchmark::State& state) {
+  const testing::CircularRoom room(2.5, 17);
+  const MinWarpOptions o = Options(2);
+  MinWarpHoming homing(o);
+  std::vector<View> landmarks;
+  for (double x : {-0.3, 0.0, 0.3}) {
+    View v;
+    v.image = std::make_shared<Panorama>(room.Render(Pose2(x, 0.3, 0.0), 360, 30, 1));
+    landmarks.push_back(v);
+  }
+  std::vector<View> currents;
+  for (int k = 0; k < 16; ++k) {
+    View v;
+    v.image = std::make_shared<Panorama>(room.Render(Pose2(-0.2 + 0.03 * k, 0.0, 0.05 * k), 360, 30, 1));
+    currents.push_back(v);
+  }
+  size_t k = 0;
+  for (auto _ : state) {
+    const View& current = currents[k++ % currents.size()];
+    for (const View& lm : landmarks) {
+      const HomingMeasurement m = homing.Home(lm, current, HomingPrediction{1.6, 0.0});
+      benchmark::DoNotOptimize(m.compass);
+    }
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * 3);
+}
+
+void BM_PlaceSignature(benchmark::State& state) {
+  const Pair p = MakePair(30);
+  for (auto _ : state) {
+    const std::vector<float> s = PlaceSignature(p.current);
+    benchmark::DoNotOptimize(s.data());
+  }
+}
+
 void Args(benchmark::internal::Benchmark* b, bool with_reference) {
   for (int h : {30, 48, 60})
     for (int impl = with_reference ? 0 : 1; impl < 3; ++impl) b->Args({h, impl});
@@ -93,6 +148,9 @@ BENCHMARK(BM_SearchWindow)->Apply([](auto* b) { Args(b, true); });
 BENCHMARK(BM_SearchFull)->Apply([](auto* b) { Args(b, false); })->Args({30, 0});
 BENCHMARK(BM_HomePairWindow)->Apply([](auto* b) { Args(b, false); });
 BENCHMARK(BM_HomePairFull)->Apply([](auto* b) { Args(b, false); });
+BENCHMARK(BM_BuildScalePlanesPrepared)->Apply([](auto* b) { Args(b, false); });
+BENCHMARK(BM_MinWarpHomingThreeLandmarks)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlaceSignature)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace meander::homing
