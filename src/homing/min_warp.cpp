@@ -91,16 +91,14 @@ void SearchPortable(const ScalePlaneStack& st, const SearchWindow& win, Sums& su
 }
 
 #if MEANDER_HOMING_HAVE_AVX2_PATH
-// NB blocks of 16 α steps, and with HALF one more of 8, held in registers while y runs; window
-// lanes beyond alpha_count read valid table memory (rows are 2n + 16 long) and are dropped. The
-// half block matters: the paper's predicted window (±π/4 at 72 steps) is 19 α steps wide, and
-// 16 + 8 lanes read a quarter less of the table than 2 × 16.
-template <int NB, bool HALF>
+// NB blocks of 16 α steps held in registers while y runs; window lanes beyond alpha_count read
+// valid table memory (rows are 2n + 16 long) and are dropped.
+template <int NB>
 MEANDER_TARGET_AVX2 void SearchAvx2Blocks(const ScalePlaneStack& st, const SearchWindow& win, Sums& sums) {
   const MinWarpGeometry& g = st.geometry();
   const int W = st.width(), q = g.cols_per_alpha, n = g.steps_alpha;
   const int L = win.alpha_count;
-  const int lanes = NB * 16 + (HALF ? 8 : 0);
+  const int lanes = NB * 16;
   std::vector<int32_t> acc(size_t(win.psi_count) * lanes, 0);
   // Distance in int16 between the rows of d and d + 1 (same s, r).
   const ptrdiff_t dstride = ptrdiff_t(q) * st.row_length();
@@ -112,9 +110,8 @@ MEANDER_TARGET_AVX2 void SearchAvx2Blocks(const ScalePlaneStack& st, const Searc
     const int rb = g.run_begin[x], re = g.run_begin[x + 1];
     for (int pi = 0; pi < win.psi_count; ++pi) {
       const int psi_col = ((win.psi_first + pi) % g.steps_psi) * g.cols_per_psi;
-      __m256i mv[NB > 0 ? NB : 1];
+      __m256i mv[NB];
       for (int b = 0; b < NB; ++b) mv[b] = _mm256_set1_epi16(kNoCandidate);
-      __m128i mh = _mm_set1_epi16(kNoCandidate);
       for (int ri = rb; ri < re; ++ri) {
         const auto& run = g.runs[ri];
         int d = WrapColumn(run.y_first - psi_col, W);
@@ -124,8 +121,6 @@ MEANDER_TARGET_AVX2 void SearchAvx2Blocks(const ScalePlaneStack& st, const Searc
         for (int y = run.y_first; y <= run.y_last; ++y) {
           for (int b = 0; b < NB; ++b)
             mv[b] = _mm256_min_epi16(mv[b], _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + 16 * b)));
-          if constexpr (HALF)
-            mh = _mm_min_epi16(mh, _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + 16 * NB)));
           row += dstride;
           if (row == wrap) row = base;
         }
@@ -138,10 +133,6 @@ MEANDER_TARGET_AVX2 void SearchAvx2Blocks(const ScalePlaneStack& st, const Searc
         _mm256_storeu_si256(p, _mm256_add_epi32(_mm256_loadu_si256(p), lo));
         _mm256_storeu_si256(p + 1, _mm256_add_epi32(_mm256_loadu_si256(p + 1), hi));
       }
-      if constexpr (HALF) {
-        __m256i* p = reinterpret_cast<__m256i*>(a + 16 * NB);
-        _mm256_storeu_si256(p, _mm256_add_epi32(_mm256_loadu_si256(p), _mm256_cvtepi16_epi32(mh)));
-      }
     }
   }
   for (int pi = 0; pi < win.psi_count; ++pi)
@@ -149,23 +140,15 @@ MEANDER_TARGET_AVX2 void SearchAvx2Blocks(const ScalePlaneStack& st, const Searc
 }
 
 bool SearchAvx2(const ScalePlaneStack& st, const SearchWindow& win, Sums& sums) {
-  switch ((win.alpha_count + 7) / 8) {  // blocks of 8 α steps
-    case 1: SearchAvx2Blocks<0, true>(st, win, sums); return true;
-    case 2: SearchAvx2Blocks<1, false>(st, win, sums); return true;
-    case 3: SearchAvx2Blocks<1, true>(st, win, sums); return true;
-    case 4: SearchAvx2Blocks<2, false>(st, win, sums); return true;
-    case 5: SearchAvx2Blocks<2, true>(st, win, sums); return true;
-    case 6: SearchAvx2Blocks<3, false>(st, win, sums); return true;
-    case 7: SearchAvx2Blocks<3, true>(st, win, sums); return true;
-    case 8: SearchAvx2Blocks<4, false>(st, win, sums); return true;
-    case 9: SearchAvx2Blocks<4, true>(st, win, sums); return true;
-    case 10: SearchAvx2Blocks<5, false>(st, win, sums); return true;
-    case 11: SearchAvx2Blocks<5, true>(st, win, sums); return true;
-    case 12: SearchAvx2Blocks<6, false>(st, win, sums); return true;
-    case 13: SearchAvx2Blocks<6, true>(st, win, sums); return true;
-    case 14: SearchAvx2Blocks<7, false>(st, win, sums); return true;
-    case 15: SearchAvx2Blocks<7, true>(st, win, sums); return true;
-    case 16: SearchAvx2Blocks<8, false>(st, win, sums); return true;
+  switch ((win.alpha_count + 15) / 16) {
+    case 1: SearchAvx2Blocks<1>(st, win, sums); return true;
+    case 2: SearchAvx2Blocks<2>(st, win, sums); return true;
+    case 3: SearchAvx2Blocks<3>(st, win, sums); return true;
+    case 4: SearchAvx2Blocks<4>(st, win, sums); return true;
+    case 5: SearchAvx2Blocks<5>(st, win, sums); return true;
+    case 6: SearchAvx2Blocks<6>(st, win, sums); return true;
+    case 7: SearchAvx2Blocks<7>(st, win, sums); return true;
+    case 8: SearchAvx2Blocks<8>(st, win, sums); return true;
     default: return false;  // more than 128 α steps in the window: portable loops
   }
 }
