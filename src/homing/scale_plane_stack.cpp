@@ -82,9 +82,16 @@ std::vector<float> MagnifiedNorms(const std::vector<float>& img, int width, cons
 // other column "folded" onto the unmagnified axis) has only about height/m non-zero rows: the
 // dot products of scale σ cost min(σ, 1/σ) of a full column, 63% of the work saved over the
 // paper's scale set. fold[v] = Σ_u M[u][v]·a[u], accumulated in row order u.
+// Rows of a column folded by the taps (the last source row they read, plus one).
+int FoldedRows(const std::vector<MagnifyTap>& taps) {
+  int rows = 0;
+  for (const MagnifyTap& t : taps) rows = std::max(rows, t.i1 + 1);
+  return rows;
+}
+
 Side Fold(const std::vector<float>& img, int width, const std::vector<MagnifyTap>& taps) {
   Side side;
-  for (const MagnifyTap& t : taps) side.rows = std::max(side.rows, t.i1 + 1);
+  side.rows = FoldedRows(taps);
   side.v.assign(size_t(side.rows) * width, 0.0f);
   for (size_t u = 0; u < taps.size(); ++u) {
     const MagnifyTap& t = taps[u];
@@ -123,23 +130,24 @@ RoleSides MakeRoleSides(const Panorama& image, ViewRole role, const MinWarpGeome
   const int W = image.width, H = image.height;
   const auto img = QuantizeFromHorizon(image);
   RoleSides out;
+  // The whole image with its whole-column norms: the side of σ = 1, and the norms of every
+  // folded side (a fold changes the rows compared, not the column's norm).
+  const Side whole = Plain(img, W, H, &out.max_norm2);
   for (double sigma : g.scale_set.scales) {
     if (sigma == 1.0) {
-      out.scales.push_back(Plain(img, W, H, &out.max_norm2));
+      out.scales.push_back(whole);
       continue;
     }
     const bool current_magnified = sigma > 1.0;
     const auto taps = MagnifyTaps(H, current_magnified ? sigma : 1.0 / sigma, g.elevation_model);
     const bool magnified = current_magnified == (role == ViewRole::kCurrent);
     if (magnified) {
-      int rows = 0;
-      for (const MagnifyTap& t : taps) rows = std::max(rows, t.i1 + 1);
-      Side kept = Plain(img, W, rows, nullptr);
+      Side kept = Plain(img, W, FoldedRows(taps), nullptr);
       kept.norms = MagnifiedNorms(img, W, taps, out.max_norm2);
       out.scales.push_back(std::move(kept));
     } else {
       Side folded = Fold(img, W, taps);
-      folded.norms = Plain(img, W, H, &out.max_norm2).norms;
+      folded.norms = whole.norms;
       out.scales.push_back(std::move(folded));
     }
   }

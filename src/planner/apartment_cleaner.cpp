@@ -60,7 +60,8 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
                                    uint64_t seed)
     : config_(config), robot_(robot), filter_(filter), map_(map), landmarks_(landmarks), homing_(homing),
       rng_(Rng::ForPurpose(seed, "planner")), occupancy_(config.occupancy),
-      homing_validity_(config.relocalization.window) {
+      homing_validity_(config.relocalization.window),
+      search_spacing_now_(config.relocalization.search_spacing) {
   config_.part.max_snapshots = config.cleaner.lane_snapshots;
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
@@ -301,7 +302,6 @@ void ApartmentCleaner::MaybeRelocalize() {
   const RelocalizationOptions& o = config_.relocalization;
   // Without a match ratio (the noise model) a search could not tell one place from another.
   if (!o.enabled || !homing_.HasMatchRatio()) return;
-  if (search_spacing_now_ <= 0.0) search_spacing_now_ = o.search_spacing;
   const std::optional<double> share = homing_validity_.ValidShare(way_travelled_, o.min_attempts);
   if (share && *share >= o.lost_valid_share) search_spacing_now_ = o.search_spacing;  // homing works again
   if (way_travelled_ - last_search_at_ < search_spacing_now_) return;

@@ -8,7 +8,8 @@
 // Here: the image is cut into `bands` horizontal bands of rows from the horizon up; per band the
 // mean intensity of each column, and of that row the magnitudes of harmonics 0 .. harmonics-1
 // divided by the number of columns (the mean grey, then the strength of the structures of
-// 360°/k). Cheap: about 20 µs for a 360 x 30 image, against 16 ms for one full min-warping search.
+// 360°/k). Cheap: 77 µs for a 360 x 30 image (BM_PlaceSignature), against 16 ms for one full
+// min-warping search.
 
 #include <vector>
 

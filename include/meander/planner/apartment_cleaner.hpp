@@ -518,7 +518,7 @@ class ApartmentCleaner {
   HomingValidityWindow homing_validity_;
   double way_travelled_ = 0.0;                 // [m] on transits, sweeps and the edge pass
   double last_search_at_ = -1e9;               // [m] way_travelled_ at the last search
-  double search_spacing_now_ = 0.0;            // [m] search_spacing, doubled after each fruitless search
+  double search_spacing_now_;                  // [m] search_spacing, doubled after each fruitless search
   std::vector<RelocalizationRecord> relocalization_records_;
   EdgePassRecord edge_pass_;
   bool bumped_ = false;  // the last motion ended at the bumper
