@@ -21,7 +21,7 @@ void WallFollower::Bypass(double offset, double distance) {
   mode_ = WallFollowMode::kFollow;
   tracking_ = false;
   lost_ = rejected_ = 0;
-  turned_ = left_ = 0.0;
+  turned_ = left_ = pivot_ = since_lost_ = 0.0;
   last_v_ = last_omega_ = 0.0;
   offset_ = std::max(offset_, offset);
   detour_ = std::max(detour_, distance);
@@ -57,6 +57,48 @@ double WallFollower::FrontClearance(const RangeScan& scan) const {
   return control::FrontClearance(scan, radius_, 0.01);
 }
 
+double WallFollower::ArcClearance(const RangeScan& scan, double turn_radius, double look_ahead) const {
+  // Canonical frame: x ahead, y toward the wall; the arc's centre at (0, R). The body centre after
+  // arc length s is at (R sin(s/R), R (1 - cos(s/R))), its rim's distance from each hit checked
+  // in 5 mm steps. The look-ahead ends where the corner is rounded: further on the arc would lead
+  // into the face being rounded, which the beams see too.
+  constexpr double kStep = 0.005, kMargin = 0.002, kCorner = 0.03;
+  const double reach = radius_ + kMargin;
+  double clearance = kInf;
+  for (const RangeReading& r : scan.readings) {
+    if (!r.hit) continue;
+    const double b = sign_ * WrapAngle(r.bearing);
+    const double hx = r.range * std::cos(b), hy = r.range * std::sin(b);
+    // The corner being rounded: at the arc's centre, the arc radius from the body all the way
+    // round (the wheel noise puts it a few millimetres nearer at times; a bump handles a touch).
+    if (std::hypot(hx, hy - turn_radius) < kCorner) continue;
+    for (double s = 0.0; s < std::min(clearance, look_ahead); s += kStep) {
+      const double a = s / turn_radius;
+      const double cx = turn_radius * std::sin(a), cy = turn_radius * (1.0 - std::cos(a));
+      if (std::hypot(hx - cx, hy - cy) < reach) {
+        clearance = s;
+        break;
+      }
+    }
+  }
+  return clearance;
+}
+
+control::WheelCommand WallFollower::OuterCornerStep(double arc) {
+  // Around the corner at the wall distance (after the pivot onto the tangent); after a whole turn
+  // without a wall, straight on until something ahead starts an inner corner.
+  const double turn_rate = o_.turn_speed / half_axle_;
+  if (pivot_ > 0.0) {
+    pivot_ -= turn_rate * dt_;
+    turned_ += turn_rate * dt_;
+    return Command(0.0, turn_rate);
+  }
+  const double v = 0.5 * o_.speed;
+  if (turned_ > 2 * kPi) return Command(o_.speed, 0.0);
+  turned_ += v / arc * dt_;
+  return Command(v, v / arc);
+}
+
 control::WheelCommand WallFollower::Command(double v, double omega) {
   last_v_ = v;
   last_omega_ = omega;
@@ -75,6 +117,10 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
   }
   const double front = FrontClearance(scan);
   const double target = radius_ + o_.clearance + offset_ + (front < o_.corner_zone ? o_.corner_margin : 0.0);
+  // Round an outer corner at the plain wall distance: the corner margin is for the turn on the
+  // spot in an inner corner, and a wider arc swings the body toward whatever stands beyond the
+  // corner (a bed 0.36 m from a wardrobe's end: 2.5 cm to spare at 0.17 m, 5 mm at 0.19 m).
+  const double arc = radius_ + o_.clearance + offset_;
   const double turn_rate = o_.turn_speed / half_axle_;
   // The tracked wall moves with the body's own motion (canonical frame: wall on the left).
   if (tracking_) {
@@ -95,6 +141,7 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
       left_ = o_.backoff;
     }
     tracking_ = false;
+    pivot_ = 0.0;
   }
   const Line line = SideLine(scan);
   auto start_tracking = [&](const Line& l) {
@@ -102,6 +149,7 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
     d_ = l.d;
     alpha_ = l.alpha;
     lost_ = rejected_ = 0;
+    since_lost_ = pivot_ = 0.0;
     mode_ = WallFollowMode::kFollow;
   };
 
@@ -151,7 +199,35 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
       break;
   }
 
-  if (front < o_.front_stop) {
+  // Rounding an outer corner the body turns toward the wall side: what lies ahead on that arc
+  // counts, not what lies straight on (see the header).
+  const bool rounding = mode_ == WallFollowMode::kOuterCorner && turned_ <= 2 * kPi;
+  const double ahead =
+      rounding ? ArcClearance(scan, arc, std::max(0.05, (0.5 * kPi - turned_) * arc)) : front;
+  bool side_hit = false;
+  const double r1 = Beam(scan, 90.0, &side_hit);
+  const bool side_lost = tracking_ && (!side_hit || r1 > d_ + o_.lost_margin);
+  // The wall beside ends where something stands ahead (a wardrobe's end, a bed's corner beyond
+  // it): round the end when the arc is free, rather than turn away from it.
+  auto round_corner = [&] {
+    mode_ = WallFollowMode::kOuterCorner;
+    turned_ = 0.0;
+    tracking_ = false;
+    // The wall ended where the 90° beam first missed it, a scan's delay before that: the body
+    // is that far past the corner. Facing the tangent of the circle round the corner first
+    // keeps the arc's centre on the corner, not that far beyond it (toward what stands there).
+    const double lag = since_lost_ + last_v_ * dt_;
+    pivot_ = std::atan2(std::max(0.0, lag), std::max(d_, radius_));
+    since_lost_ = 0.0;
+    return OuterCornerStep(arc);
+  };
+  if (!rounding && mode_ == WallFollowMode::kFollow && side_lost && front < o_.front_stop &&
+      ArcClearance(scan, arc, 0.5 * kPi * arc) >= o_.front_stop)
+    return round_corner();
+  // The arc blocked but straight on free: the corner being rounded is the end of a thin wall (a
+  // door frame) whose other corner is just ahead beside the body; straight on to round that one.
+  const bool arc_blocked_only = rounding && ahead < o_.front_stop && front >= o_.front_stop;
+  if (ahead < o_.front_stop && !arc_blocked_only) {
     mode_ = WallFollowMode::kInnerCorner;
     turned_ = turn_rate * dt_;
     tracking_ = false;
@@ -161,19 +237,14 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
   if (mode_ == WallFollowMode::kOuterCorner) {
     if (line.valid && line.d < target + o_.outlier && std::abs(line.alpha) < 0.5) {
       start_tracking(line);
+    } else if (arc_blocked_only) {
+      return Command(0.5 * o_.speed, 0.0);
     } else {
-      // Around the corner at the wall distance; after a whole turn without a wall, straight on
-      // until something ahead starts an inner corner.
-      const double v = 0.5 * o_.speed;
-      if (turned_ > 2 * kPi) return Command(o_.speed, 0.0);
-      turned_ += v / target * dt_;
-      return Command(v, v / target);
+      return OuterCornerStep(arc);
     }
   }
 
   // Following.
-  bool side_hit = false;
-  const double r1 = Beam(scan, 90.0, &side_hit);
   if (!tracking_) {
     if (line.valid) {
       start_tracking(line);
@@ -181,20 +252,15 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
       start_tracking(Line{true, r1, 0.0});
     } else {
       mode_ = WallFollowMode::kOuterCorner;
-      turned_ = 0.0;
-      const double v = 0.5 * o_.speed;
-      return Command(v, v / target);
+      turned_ = pivot_ = 0.0;
+      return OuterCornerStep(arc);
     }
-  } else if (!side_hit || r1 > d_ + o_.lost_margin) {
+  } else if (side_lost) {
     // The wall beside is gone (twice in a row: one lost reading is noise or a gap).
-    if (++lost_ >= 2) {
-      mode_ = WallFollowMode::kOuterCorner;
-      turned_ = 0.0;
-      tracking_ = false;
-      const double v = 0.5 * o_.speed;
-      return Command(v, v / target);
-    }
+    if (++lost_ >= 2) return round_corner();
+    since_lost_ += last_v_ * dt_;
   } else {
+    since_lost_ = 0.0;
     lost_ = 0;
     if (line.valid && std::abs(line.d - d_) < o_.outlier) {
       rejected_ = 0;

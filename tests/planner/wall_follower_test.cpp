@@ -197,6 +197,54 @@ TEST(WallFollower, ABypassHoldsTheBodyFurtherOffForItsLengthThenCloseAgain) {
   }
 }
 
+TEST(WallFollower, RoundsABedsCornerIntoTheStripBehindADiagonalGapToAWardrobe) {
+  // The family apartment's master bedroom (y - 6): a wardrobe against the left wall ends 0.2 m
+  // below the bed's foot corner, 0.3 m to its left; the 0.36 m diagonal between the two corners
+  // is the only way into the 0.9 m strip between the bed and the wall. Rounding one corner the
+  // body passes the other with 2.5 cm to spare. Measured before the fix: 0 of 30 starts with the
+  // wall on the right got in, 4 of 30 with it on the left (the look straight ahead saw the other
+  // corner and turned away; the strip, 1.4 m^2, was never cleaned).
+  world::FloorPlan plan = world::MakeRectangleRoom(3.6, 3.6, 2.5, 0.02);
+  world::SetCellsInRect(plan, {0.0, 0.2}, {0.6, 1.4}, world::CellClass::kOccupied);   // wardrobe
+  world::SetCellsInRect(plan, {0.9, 1.6}, {2.7, 3.6}, world::CellClass::kOccupied);   // bed
+  world::SetCellsInRect(plan, {0.4, 3.2}, {0.85, 3.6}, world::CellClass::kOccupied);  // nightstand
+  world::RebuildSpans(plan);
+  const double d = RobotGeometry{}.radius() + 0.007;
+  for (const WallSide side : {WallSide::kRight, WallSide::kLeft}) {
+    // Right: along the bed's foot toward the wardrobe; left: up along the wardrobe's front.
+    const Pose2 start = side == WallSide::kRight ? Pose2{2.0, 1.6 - d, kPi} : Pose2{0.6 + d, 0.8, kPi / 2};
+    int entered = 0, worst_collisions = 0;
+    for (uint64_t seed = 1; seed <= 30; ++seed) {
+      const Trace t = FollowFor(plan, start, side, 4.0, seed);
+      bool in_strip = false;
+      for (const Pose2& p : t.path) in_strip = in_strip || (p.x < 0.9 && p.y > 3.0);
+      entered += in_strip;
+      worst_collisions = std::max(worst_collisions, t.collisions);
+    }
+    // Measured with the fix: 27 and 25 of 30.
+    EXPECT_GE(entered, 22) << (side == WallSide::kRight ? "wall on the right" : "wall on the left");
+    EXPECT_LE(worst_collisions, 6);
+  }
+}
+
+TEST(WallFollower, RoundsBothCornersOfAThinDoorFrameIntoTheNextRoom) {
+  // A 0.1 m wall with a 0.8 m door, followed on the left toward the door: round the frame's near
+  // corner, then (the arc round it now blocked by the wall's other face, straight on free) its
+  // far corner, and on along the wall's other face. Measured with the arc look but without the
+  // straight-on step: 1 of 30 starts turned away at the frame and went back into the first room.
+  world::FloorPlan plan = world::MakeRectangleRoom(4.8, 4.8, 2.5, 0.02);
+  world::SetCellsInRect(plan, {0.0, 3.6}, {4.8, 3.7}, world::CellClass::kOccupied);
+  world::SetCellsInRect(plan, {3.6, 3.6}, {4.4, 3.7}, world::CellClass::kFree);
+  world::RebuildSpans(plan);
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
+    const Trace t = FollowFor(plan, {3.0, 3.6 - RobotGeometry{}.radius() - 0.007, 0.0}, WallSide::kLeft, 3.0, seed);
+    const Pose2 end = t.path.back();
+    EXPECT_GT(end.y, 3.75) << "seed " << seed << ": not through the door";
+    EXPECT_LT(end.x, 3.0) << "seed " << seed << ": not along the wall's other face";
+    EXPECT_LE(t.collisions, 5) << "seed " << seed;
+  }
+}
+
 TEST(WallFollower, AnObstacleAheadTurnsAwayFromTheWallOnTheSpot) {
   const RobotGeometry geo;
   WallFollower f(WallFollowerOptions{}, geo.radius(), geo.half_axle, 0.1, WallSide::kRight);

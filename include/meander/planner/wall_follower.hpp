@@ -16,7 +16,13 @@
 //              until the side beams see a wall parallel again (the corner's other wall);
 //   outer      the side beam loses the wall (it ended: a door frame, the end of a cupboard):
 //              arc toward the wall side around the corner at radius d*, until the beams find
-//              the wall's next face;
+//              the wall's next face. What is ahead is judged along that arc, not straight on:
+//              rounding a cupboard's end with a bed's corner 0.36 m beyond it (a diagonal gap the
+//              body passes with 2.5 cm to spare), the straight look saw the bed and turned away;
+//              the strip behind the gap was never cleaned (family apartment, 1.4 m^2). So that
+//              the arc's centre is the corner, the body first turns on the spot by the angle the
+//              detection's delay carried it past the corner; an arc blocked with the way
+//              straight on free is the far corner of a thin wall (a door frame): straight on;
 //   bumped     reverse a little, turn away from the wall by bump_turn, go on. A bump while
 //              reversing turns away at once; a bump while turning (the wheels' noise moved the
 //              body a hair into what it grazes: a pure turn cannot collide) drives ahead a little
@@ -107,7 +113,12 @@ class WallFollower {
   Line SideLine(const RangeScan& scan) const;
   double Beam(const RangeScan& scan, double bearing_deg, bool* hit) const;
   double FrontClearance(const RangeScan& scan) const;
+  // [m] arc length the body can drive on the outer-corner arc (radius turn_radius toward the
+  // wall) before a hit comes within its rim; infinity when none does within look_ahead [m].
+  double ArcClearance(const RangeScan& scan, double turn_radius, double look_ahead) const;
   control::WheelCommand Command(double v, double omega);  // canonical ω, mirrored here; remembered for the prediction
+  // One cycle of rounding an outer corner: the pivot onto the tangent, then the arc of radius `arc`.
+  control::WheelCommand OuterCornerStep(double arc);
 
   WallFollowerOptions o_;
   double radius_, half_axle_, dt_;
@@ -119,6 +130,8 @@ class WallFollower {
   double last_omega_ = 0.0, last_v_ = 0.0;  // canonical, for the filter's prediction
   double left_ = 0.0;    // backoff distance or bump turn still to go
   int lost_ = 0;         // consecutive scans without the wall beside
+  double since_lost_ = 0.0;  // [m] driven since the first of them
+  double pivot_ = 0.0;   // [rad] still to turn toward the wall before the outer-corner arc
   int rejected_ = 0;     // consecutive outliers
   double turned_ = 0.0;  // [rad] in the current corner
   double offset_ = 0.0;  // [m] added to the wall distance after bumps
