@@ -61,8 +61,11 @@ double WallFollower::ArcClearance(const RangeScan& scan, double turn_radius, dou
   // Canonical frame: x ahead, y toward the wall; the arc's centre at (0, R). The body centre after
   // arc length s is at (R sin(s/R), R (1 - cos(s/R))), its rim's distance from each hit checked
   // in 5 mm steps. The look-ahead ends where the corner is rounded: further on the arc would lead
-  // into the face being rounded, which the beams see too.
-  constexpr double kStep = 0.005, kMargin = 0.002, kCorner = 0.03;
+  // into the face being rounded, which the beams see too. What the arc passes it must clear by
+  // kMargin: the wheel noise moves the body about 7 mm over a quarter turn, and with 5 mm to
+  // spare (between a chair's legs, 0.34 m apart) the body got in and circled there, bumping
+  // (family apartment, min-warping, seed 4); the wardrobe-bed gap leaves 2.5 cm.
+  constexpr double kStep = 0.005, kMargin = 0.012, kCorner = 0.03;
   const double reach = radius_ + kMargin;
   double clearance = kInf;
   for (const RangeReading& r : scan.readings) {

@@ -222,6 +222,8 @@ TEST(WallFollower, RoundsABedsCornerIntoTheStripBehindADiagonalGapToAWardrobe) {
       worst_collisions = std::max(worst_collisions, t.collisions);
     }
     // Measured with the fix: 27 and 25 of 30.
+    std::printf("wall on the %s: %d of 30 starts into the strip, at most %d collisions\n",
+                side == WallSide::kRight ? "right" : "left", entered, worst_collisions);
     EXPECT_GE(entered, 22) << (side == WallSide::kRight ? "wall on the right" : "wall on the left");
     EXPECT_LE(worst_collisions, 6);
   }
