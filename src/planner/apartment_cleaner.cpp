@@ -402,14 +402,9 @@ void ApartmentCleaner::EdgePass(
           break;
         }
         recent_bumps.clear();
+        const std::vector<Eigen::Vector2d> back = Retrace(wedge_retrace, pass_start);
         SetTransit(TransitPurpose::kRetreat);
-        // Out of a chair's cage the way has millimetres to spare: a bump on it backs off and
-        // tries again from there (the trail, loops cut, still leads out).
-        for (int attempt = 0; attempt < config_.cleaner.edge_wedge_attempts; ++attempt) {
-          const std::vector<Eigen::Vector2d> back = Retrace(wedge_retrace, pass_start);
-          if (back.size() < 2 || Follow(back, std::nullopt, on_cycle, &close_follower_)) break;
-          BackOff(on_cycle);
-        }
+        if (back.size() >= 2) Follow(back, std::nullopt, on_cycle, &close_follower_);
         SetMode(CleanerMode::kEdge);
         follower.Bypass(config_.cleaner.edge_bypass_offset, config_.cleaner.edge_bypass_length);
         bumped = robot_.Bumped();

@@ -187,7 +187,6 @@ struct ApartmentCleanerOptions {
   double edge_wedge_reach = 0.5;         // [m]
   double edge_wedge_shortcut = 0.05;     // [m]
   double edge_wedge_retreat_max = 10.0;  // [m]
-  int edge_wedge_attempts = 3;           // a bump on the way out backs off and tries again, this often in all
   double edge_bypass_offset = 0.15;  // [m]
   double edge_bypass_length = 1.0;   // [m]
   // [rad] the pass ends when the homing compass against the map nodes disagrees with the
@@ -299,7 +298,6 @@ struct ApartmentCleanerOptions {
     v("edge_wedge_reach", edge_wedge_reach, 0.0, 10.0, "... and on until this far from the wedge [m] (0.5)");
     v("edge_wedge_shortcut", edge_wedge_shortcut, 0.0, 0.5, "... on the pass's trail with loops closing within this cut [m] (0.05; 0: none)");
     v("edge_wedge_retreat_max", edge_wedge_retreat_max, 0.0, 100.0, "... but at most this far [m] (10)");
-    v("edge_wedge_attempts", edge_wedge_attempts, 1, 100, "tries of that way out (a bump backs off and tries again) (3)");
     v("edge_bypass_offset", edge_bypass_offset, 0.0, 1.0, "after a wedge the wall is followed this much further off [m] (0.15)");
     v("edge_bypass_length", edge_bypass_length, 0.0, 20.0, "... for this far [m] (1)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
