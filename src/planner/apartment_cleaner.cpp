@@ -11,7 +11,6 @@
 #include "meander/planner/footprint_checker.hpp"
 #include "meander/planner/map_likelihood_field.hpp"
 #include "meander/planner/part_ranking.hpp"
-#include "meander/planner/trail_retrace.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 
 namespace meander::planner {
@@ -376,14 +375,6 @@ void ApartmentCleaner::EdgePass(
   compass_disagreement_ = 0.0;
   edge_pass_.wedges = 0;
   std::deque<double> recent_bumps;  // travelled [m] at each bump
-  // Wedged, the way out is the pass's own trail, loops cut (trail_retrace.hpp), on until
-  // edge_wedge_reach from the wedge.
-  const size_t pass_start = estimated_path_.size();
-  RetraceOptions wedge_retrace;
-  wedge_retrace.length = config_.cleaner.edge_wedge_retreat;
-  wedge_retrace.reach = config_.cleaner.edge_wedge_reach;
-  wedge_retrace.shortcut = config_.cleaner.edge_wedge_shortcut;
-  wedge_retrace.max_length = std::max(config_.cleaner.edge_wedge_retreat, config_.cleaner.edge_wedge_retreat_max);
   while (!OutOfTime() && travelled < config_.cleaner.edge_pass_length && bumps <= config_.cleaner.edge_pass_bumps) {
     const WheelOdometry odo = robot_.Step(follower.Step(robot_.ReadRanges(), bumped));
     filter_.Predict(odo, filter_.options().k_odo);
@@ -402,7 +393,7 @@ void ApartmentCleaner::EdgePass(
           break;
         }
         recent_bumps.clear();
-        const std::vector<Eigen::Vector2d> back = Retrace(wedge_retrace, pass_start);
+        const std::vector<Eigen::Vector2d> back = Retrace(config_.cleaner.edge_wedge_retreat);
         SetTransit(TransitPurpose::kRetreat);
         if (back.size() >= 2) Follow(back, std::nullopt, on_cycle, &close_follower_);
         SetMode(CleanerMode::kEdge);
@@ -499,16 +490,22 @@ std::vector<Eigen::Vector2d> ApartmentCleaner::TrailBack(double length) const {
 }
 
 std::vector<Eigen::Vector2d> ApartmentCleaner::Retrace(double length) const {
-  RetraceOptions o;
-  o.length = length;
-  return Retrace(o, 0);
-}
-
-std::vector<Eigen::Vector2d> ApartmentCleaner::Retrace(const RetraceOptions& options, size_t first) const {
-  std::vector<Eigen::Vector2d> trail;
-  trail.reserve(estimated_path_.size() - std::min(first, estimated_path_.size()));
-  for (size_t i = first; i < estimated_path_.size(); ++i) trail.push_back(estimated_path_[i].position());
-  return RetraceTrail(trail, options);
+  std::vector<Eigen::Vector2d> back;
+  if (estimated_path_.empty()) return back;
+  // The path's last centimetres are usually a back-off from a bump: retracing them would drive
+  // into the contact again, so the way back starts beyond 0.1 m from here.
+  const Eigen::Vector2d here = estimated_path_.back().position();
+  back.push_back(here);
+  bool left = false;
+  double len = 0.0;
+  for (auto it = estimated_path_.rbegin(); it != estimated_path_.rend() && len < length; ++it) {
+    left = left || (it->position() - here).norm() >= 0.1;
+    if (!left) continue;
+    if ((it->position() - back.back()).norm() < 0.05) continue;
+    len += (it->position() - back.back()).norm();
+    back.push_back(it->position());
+  }
+  return back;
 }
 
 std::optional<Eigen::Vector2d> ApartmentCleaner::ExplorationGoal(const occupancy::OccupancyGrid2D& grid,

@@ -35,7 +35,6 @@
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/path_follower.hpp"
 #include "meander/planner/relocalization.hpp"
-#include "meander/planner/trail_retrace.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/transit_planner.hpp"
 #include "meander/planner/wall_follower.hpp"
@@ -180,13 +179,6 @@ struct ApartmentCleanerOptions {
   // of about 90, those runs 80.5-90.4 % against 92.5-94.2 % for the closed loops).
   int edge_wedges = 4;
   double edge_wedge_retreat = 0.4;   // [m]
-  // ... and on until edge_wedge_reach (straight) from where it was wedged, along the pass's own
-  // trail with loops closing within edge_wedge_shortcut cut, at most edge_wedge_retreat_max:
-  // wedged among a chair's legs after circling inside them, 0.4 m back along the trail led round
-  // the circle, not out (trail_retrace.hpp).
-  double edge_wedge_reach = 0.5;         // [m]
-  double edge_wedge_shortcut = 0.05;     // [m]
-  double edge_wedge_retreat_max = 10.0;  // [m]
   double edge_bypass_offset = 0.15;  // [m]
   double edge_bypass_length = 1.0;   // [m]
   // [rad] the pass ends when the homing compass against the map nodes disagrees with the
@@ -295,9 +287,6 @@ struct ApartmentCleanerOptions {
     v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps mean wedged [m] (0.3)");
     v("edge_wedges", edge_wedges, 1, 1000, "the edge pass ends at this many wedges; before, it backs out and goes round (4)");
     v("edge_wedge_retreat", edge_wedge_retreat, 0.0, 5.0, "backed out along the trail when wedged [m] (0.4)");
-    v("edge_wedge_reach", edge_wedge_reach, 0.0, 10.0, "... and on until this far from the wedge [m] (0.5)");
-    v("edge_wedge_shortcut", edge_wedge_shortcut, 0.0, 0.5, "... on the pass's trail with loops closing within this cut [m] (0.05; 0: none)");
-    v("edge_wedge_retreat_max", edge_wedge_retreat_max, 0.0, 100.0, "... but at most this far [m] (10)");
     v("edge_bypass_offset", edge_bypass_offset, 0.0, 1.0, "after a wedge the wall is followed this much further off [m] (0.15)");
     v("edge_bypass_length", edge_bypass_length, 0.0, 20.0, "... for this far [m] (1)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
@@ -449,8 +438,6 @@ class ApartmentCleaner {
   // The last `length` metres of the estimated path, backwards (no loops cut: the way the body
   // just came, the safe way out of a cage of chair legs).
   std::vector<Eigen::Vector2d> Retrace(double length) const;
-  // The estimated path from index `first` on, backwards (RetraceTrail).
-  std::vector<Eigen::Vector2d> Retrace(const RetraceOptions& options, size_t first) const;
   // The estimated path back toward the dock (TrailHome), cut after `length` metres.
   std::vector<Eigen::Vector2d> TrailBack(double length) const;
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
