@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "meander/core/angles.hpp"
+#include "meander/planner/backing_out.hpp"
 #include "meander/planner/edge_band.hpp"
 #include "meander/planner/footprint_checker.hpp"
 #include "meander/planner/map_likelihood_field.hpp"
@@ -665,11 +666,12 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       view.deferred = &deferred;
     }
     std::vector<PartCandidate> cands = generator.Generate(view);
-    // Whether a candidate worth a part is left that is not dropped for good (reachable from here
-    // or not, tried from here or not): while one is, backing out elsewhere can help.
-    bool worthwhile_left = false;
+    // The starts of candidates worth a part that are not dropped for good (tried from here or
+    // not): while one is left that backing out could bring within reach, the robot backs out.
+    std::vector<Eigen::Vector2d> worthwhile_starts;
     auto note_worthwhile = [&](const std::vector<PartCandidate>& cs) {
-      for (const PartCandidate& c : cs) worthwhile_left = worthwhile_left || (objective.Worthwhile(c) && !Dropped(c, false));
+      for (const PartCandidate& c : cs)
+        if (objective.Worthwhile(c) && !Dropped(c, false)) worthwhile_starts.push_back(c.start.position());
     };
     note_worthwhile(cands);
     std::erase_if(cands, [this](const PartCandidate& c) { return Dropped(c); });
@@ -762,8 +764,12 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       }
     }
     // Backing out only helps when something worth a part is left that could not be reached from
-    // here; with nothing left, the backups (up to 63 m) would only sweep cleaned floor again.
-    if (!chosen && worthwhile_left && stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
+    // here, and when the belief does not cut it off from wherever backing out leads (measured:
+    // family apartment, perfect localisation, seed 3: 104 m of backups, each with every
+    // worthwhile start unreachable in the cost map and the dock reachable); otherwise the
+    // backups (up to 63 m) would only sweep cleaned floor again.
+    if (!chosen && BackingOutCanHelp(worthwhile_starts, *costs, dock_.position()) &&
+        stuck_ < config_.cleaner.max_stuck_backups && config_.cleaner.trail_home) {
       // Nothing reachable from here (a lane or a bump left the body in a corner of its own
       // belief, among the legs of a chair, say): back out the way it came, 1 m, then 2 (the
       // exact way, loops and all: a trail with loops cut may cut through the legs), then along
