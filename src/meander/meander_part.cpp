@@ -59,7 +59,8 @@ MeanderPart::MeanderPart(const MeanderPartOptions& options, const control::LaneC
       map_(map),
       landmarks_(landmarks),
       homing_(homing),
-      steering_(controller) {}
+      steering_(controller),
+      wall_bend_(options.wall_bend_limit, options.wall_bend_window) {}
 
 bool MeanderPart::Step() {
   if (done()) return false;
@@ -134,6 +135,8 @@ void MeanderPart::StartLane(const control::Lane& line) {
   landmarks_.ResetAlternation();
   since_node_ = 0.0;
   since_range_ = 0;
+  lane_travel_ = 0.0;
+  wall_bend_.Reset();
   lane_limit_ = LaneLimit();
   CaptureNode(PreviousLane().has_value());
 }
@@ -215,10 +218,18 @@ bool MeanderPart::DriveLane() {
     return true;
   }
   since_node_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+  lane_travel_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
   if (options_.corrections && progress_.lane == 0 && spec_.guide == FirstLaneGuide::kWall &&
       ++since_range_ >= filter_.options().range_correction_interval) {
     since_range_ = 0;
+    const double before = filter_.Estimate().theta;
     filter_.CorrectRange(WallSideBeams(robot_.ReadRanges()), wall_, filter_.step());
+    if (wall_bend_.Add(lane_travel_, AngleDiff(filter_.Estimate().theta, before))) {
+      // The wall bends: the straight lane along it ends here, before the corrections drag the
+      // estimate (and with it the body) round the bend.
+      FinishLane();
+      return false;
+    }
   }
   if (since_node_ >= options_.node_distance - 1e-9) {
     since_node_ -= options_.node_distance;

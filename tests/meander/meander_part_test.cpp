@@ -210,5 +210,54 @@ TEST(MeanderPart, CrossLandmarksPullADriftedPartBackOntoTheEarlierPart) {
   EXPECT_LT(error[1.0], 0.5 * error[0.0]);
 }
 
+// A round pillar of radius 0.6 m at (2, 2) in a 6 m x 4 m room, the body starting 0.2 m from it,
+// heading along its tangent with the pillar on the left: the range corrections against a
+// straight wall would hold the estimate "parallel" and the lane controller would steer the body
+// round the pillar (aws_small_house: a dock chosen beside a block, 2π of true turn on lane 0).
+class PillarRobot : public FakeRobot {
+ public:
+  PillarRobot() : FakeRobot(6.0, 4.0, {2.0, 2.0 - 0.6 - 0.165 - 0.2, 0.0}) {}
+  RangeScan ReadRanges() override {
+    RangeScan s = FakeRobot::ReadRanges();
+    for (RangeReading& r : s.readings) {
+      const double a = pose().theta + r.bearing;
+      const Eigen::Vector2d d(std::cos(a), std::sin(a)), o = pose().position() - Eigen::Vector2d(2.0, 2.0);
+      // |o + t d| = 0.6: t^2 + 2 (o.d) t + |o|^2 - 0.36 = 0, the nearer root.
+      const double b = o.dot(d), disc = b * b - (o.squaredNorm() - 0.36);
+      if (disc < 0.0) continue;
+      const double t = -b - std::sqrt(disc);
+      if (t > 0.0 && t < r.range) r.range = t;
+      r.hit = r.range <= 1.0;
+    }
+    return s;
+  }
+};
+
+TEST(MeanderPart, AFirstLaneAlongAWallEndsWhereTheWallBends) {
+  std::map<double, double> turned;  // wall_bend_limit -> |true heading change| over lane 0 [rad]
+  for (const double limit : {0.0, 0.3}) {
+    PillarRobot robot;
+    localization::ParticleFilter filter(localization::ParticleFilterOptions{}, RobotGeometry{}, robot.pose(), Rng(1));
+    topomap::TopoMetricMap map;
+    topomap::LandmarkSelector landmarks;
+    MeanderPartOptions o;
+    o.max_lanes = 1;
+    o.max_snapshots = 60;  // 6 m: a lane that follows the pillar would go most of the way round
+    o.wall_bend_limit = limit;
+    PartSpec spec;
+    spec.wall_side = Side::kLeft;
+    spec.max_lane_length = 6.0;
+    MeanderPart part(o, {}, RobotGeometry{}, spec, robot, filter, map, landmarks, robot);
+    double total = 0.0, last = robot.pose().theta;
+    while (part.Step() && part.progress().lanes_done == 0) {
+      total += AngleDiff(robot.pose().theta, last);
+      last = robot.pose().theta;
+    }
+    turned[limit] = std::abs(total);
+  }
+  EXPECT_GT(turned[0.0], 1.5);  // without: the body follows the pillar round
+  EXPECT_LT(turned[0.3], 0.6);  // with: the lane ends where the pillar bends away
+}
+
 }  // namespace
 }  // namespace meander::meander

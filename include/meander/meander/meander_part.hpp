@@ -32,6 +32,7 @@
 #include "meander/homing/homing_method.hpp"
 #include "meander/localization/particle_filter.hpp"
 #include "meander/meander/meander_part_options.hpp"
+#include "meander/meander/wall_bend_detector.hpp"
 #include "meander/meander/part_spec.hpp"
 #include "meander/topomap/landmark_selector.hpp"
 #include "meander/topomap/topo_metric_map.hpp"
@@ -157,6 +158,8 @@ class MeanderPart {
   double since_node_ = 0.0;            // [m] centre travel since the last node
   double since_compass_ = 0.0;         // [m] wheel travel since the last compass correction
   int since_range_ = 0;                // predictions since the last range correction
+  double lane_travel_ = 0.0;           // [m] centre travel on the current lane
+  WallBendDetector wall_bend_;         // kWall guide: whether the followed wall bends
   std::vector<PendingCorrection> pending_;
 };
 

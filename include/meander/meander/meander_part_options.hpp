@@ -25,6 +25,13 @@ struct MeanderPartOptions {
   double cleaned_stop_share = 0.8;
   // With PartSpec::partial_last_lane: the shortest step to a closer last lane [m].
   double min_partial_shift = 0.08;
+  // A first lane along a wall ends where the wall bends (WallBendDetector): when its range
+  // corrections turn the estimate by more than wall_bend_limit within wall_bend_window of travel.
+  // A straight wall's corrections only undo the odometry's heading drift (η = ∓0.025: about
+  // 0.08 rad in 0.5 m before the wheel scale is learned). 0: off, the paper's part (its rooms
+  // have straight walls); clean runs set cleaner.wall_bend_limit (0.3).
+  double wall_bend_limit = 0.0;   // [rad]
+  double wall_bend_window = 0.5;  // [m]
 
   template <class V>
   void Visit(V& v) {
@@ -42,6 +49,8 @@ struct MeanderPartOptions {
     v("cleaned_lookahead", cleaned_lookahead, 0.05, 5.0, "whole-apartment runs: strip ahead checked for cleaned floor [m] (0.3)");
     v("cleaned_strip", cleaned_strip, 0.01, 2.0, "whole-apartment runs: width of that strip [m] (0.15, half the port)");
     v("min_partial_shift", min_partial_shift, 0.0, 2.0, "whole-apartment runs: shortest step to a closer last lane beside an obstacle [m] (0.08)");
+    v("wall_bend_limit", wall_bend_limit, 0.0, 3.2, "a first lane along a wall ends where its range corrections turn the estimate by more than this within wall_bend_window [rad] (0: off, the paper's part; clean runs: cleaner.wall_bend_limit)");
+    v("wall_bend_window", wall_bend_window, 0.05, 10.0, "... of lane travel [m] (0.5)");
     v("cleaned_stop_share", cleaned_stop_share, 0.0, 1.0, "whole-apartment runs: a lane ends when this share of the strip ahead is cleaned (0.8)");
   }
 };

@@ -54,6 +54,11 @@ struct ApartmentCleanerOptions {
   // this from the obstacle beside them: the port reaches the floor along walls only this close.
   double wall_clearance = 0.03;
   int part_lanes = 100;               // max lanes per part in a clean run (the §8.2 experiment: 14)
+  // [rad] a first lane along a wall ends where its range corrections turn the estimate by more
+  // than this within part.wall_bend_window (MeanderPartOptions::wall_bend_limit, off in the
+  // paper's part): apartments have docks and wall candidates beside islands, pillars and round
+  // furniture, whose walls a straight-wall correction would follow round.
+  double wall_bend_limit = 0.3;
   double port_width = 0.3;            // [m] suction port for the belief of what was cleaned (DESIGN.md §5)
   double belief_extent = 25.0;        // [m] the belief maps cover +-this around the dock
   double belief_resolution = 0.05;    // [m] 2-D planning grid
@@ -215,6 +220,7 @@ struct ApartmentCleanerOptions {
   void Visit(V& v) {
     v("max_parts", max_parts, 1, 100000, "safety limit on meander parts per run (300)");
     v("max_sim_time", max_sim_time, 1.0, 1e7, "safety limit of simulated time [s] (6 h)");
+    v("wall_bend_limit", wall_bend_limit, 0.0, 3.2, "a first lane along a wall ends where its range corrections turn the estimate by more than this within part.wall_bend_window in a clean run [rad] (0.3; 0: off, as in the paper's part)");
     v("lane_snapshots", lane_snapshots, 2, 100000, "max snapshots per lane in a clean run (200; the §8.2 experiment: 20)");
     v("front_stop", front_stop, 0.0, 2.0, "lanes end this close to the obstacle ahead in a clean run [m] (0.05; §8.3's part: 0.3)");
     v("wall_clearance", wall_clearance, 0.0, 0.5, "body clearance of lanes along walls and of closer last lanes [m] (0.03; 0 = the paper's part)");
