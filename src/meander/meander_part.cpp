@@ -217,8 +217,9 @@ bool MeanderPart::DriveLane() {
     FinishLane();
     return true;
   }
-  since_node_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
-  lane_travel_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+  const double travel = std::abs(0.5 * (odo.ds_left + odo.ds_right));
+  since_node_ += travel;
+  lane_travel_ += travel;
   if (options_.corrections && progress_.lane == 0 && spec_.guide == FirstLaneGuide::kWall &&
       ++since_range_ >= filter_.options().range_correction_interval) {
     since_range_ = 0;
