@@ -284,6 +284,9 @@ void RegisterCleanCommand(CLI::App& app) {
         {"edge_pass_end", r.edge_pass.end},
         {"edge_pass_bumps", r.edge_pass.bumps},
         {"edge_pass_wedges", r.edge_pass.wedges},
+        {"edge_pass_reverse_m", r.edge_pass.reverse_length_m},
+        {"edge_pass_reverse_end", r.edge_pass.reverse_end},
+        {"edge_pass_reverse_bumps", r.edge_pass.reverse_bumps},
         {"relocalization_searches", RelocalizationJson(r.relocalizations)},
         {"collisions", r.collisions},
         {"planner_decisions", r.decisions.size()},
@@ -330,8 +333,11 @@ void RegisterCleanCommand(CLI::App& app) {
     }
     sum << "\n";
     sum << "edge pass along the walls: " << Fixed(r.edge_pass.length_m, 1) << " m, " << r.edge_pass.bumps
-        << " bumps, " << r.edge_pass.wedges << " times wedged (backed out, went round), ended: " << r.edge_pass.end
-        << "\n";
+        << " bumps, " << r.edge_pass.wedges << " times wedged (backed out, went round), ended: " << r.edge_pass.end;
+    if (r.edge_pass.reverse_end != "not run")
+      sum << "; the other way round from the dock: " << Fixed(r.edge_pass.reverse_length_m, 1) << " m, "
+          << r.edge_pass.reverse_bumps << " bumps, ended: " << r.edge_pass.reverse_end;
+    sum << "\n";
     if (!r.relocalizations.empty()) {
       const auto moved = std::count_if(r.relocalizations.begin(), r.relocalizations.end(),
                                        [](const planner::RelocalizationRecord& x) { return x.decision.pose.has_value(); });

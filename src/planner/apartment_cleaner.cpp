@@ -343,14 +343,25 @@ void ApartmentCleaner::CorrectAgainstMap(const RangeScan& scan) {
 
 void ApartmentCleaner::EdgePass(
     const PlanTo& plan_to,
-    const std::function<void(const CleanerStatus&)>& on_cycle) {
+    const std::function<void(const CleanerStatus&)>& on_cycle, bool reverse) {
   if (OutOfTime()) return;
-  // To the dock, facing the way it faced at the start: beside the wall part 0 followed.
+  std::string& end = reverse ? edge_pass_.reverse_end : edge_pass_.end;
+  // To the dock, facing the way it faced at the start: beside the wall part 0 followed. The
+  // pass the other way round turns about there: the same wall, now on the other side.
   SetTransit(TransitPurpose::kToEdgePass);
   if (bumped_) BackOff(on_cycle);
   if (!DriveToDock(plan_to, on_cycle)) {
-    edge_pass_.end = "no_way_to_dock";
+    end = "no_way_to_dock";
     return;
+  }
+  if (reverse) {
+    const double heading = WrapAngle(dock_.theta + kPi);
+    for (int i = 0; i < 400 && !OutOfTime() && std::abs(AngleDiff(heading, filter_.Estimate().theta)) > 0.03; ++i) {
+      const WheelOdometry odo = robot_.Step(control::TurnOnSpot(heading, filter_.Estimate(), config_.follower.turn_speed,
+                                                                config_.robot.half_axle, robot_.CycleTime()));
+      filter_.Predict(odo, filter_.options().k_odo);
+      Cycle(on_cycle);
+    }
   }
   // The wall is on the side the beams see it nearer.
   const RangeScan scan = robot_.ReadRanges();
@@ -361,7 +372,7 @@ void ApartmentCleaner::EdgePass(
     if (std::abs(AngleDiff(r.bearing, -kPi / 2)) < 0.05) right = r.range;
   }
   if (!std::isfinite(std::min(left, right))) {
-    edge_pass_.end = "no_wall";
+    end = "no_wall";
     return;
   }
   const WallSide side = left <= right ? WallSide::kLeft : WallSide::kRight;
@@ -373,9 +384,16 @@ void ApartmentCleaner::EdgePass(
   bool departed = false, bumped = false;
   double closed_at = -1.0;  // [m] travelled when the loop closed
   int bumps = 0;
-  bool stuck = false, lost = false;
+  bool stuck = false, lost = false, met_trail = false;
   compass_disagreement_ = 0.0;
-  edge_pass_.wedges = 0;
+  int& wedges = reverse ? edge_pass_.reverse_wedges : edge_pass_.wedges;
+  wedges = 0;
+  if (!reverse) edge_trail_.assign(1, start);
+  // The first pass's trail where the way back meets it: not near the dock, where both begin.
+  std::vector<Eigen::Vector2d> meet;
+  if (reverse)
+    for (const Eigen::Vector2d& p : edge_trail_)
+      if ((p - start).norm() > config_.cleaner.edge_loop_departure) meet.push_back(p);
   std::deque<double> recent_bumps;  // travelled [m] at each bump
   while (!OutOfTime() && travelled < config_.cleaner.edge_pass_length && bumps <= config_.cleaner.edge_pass_bumps) {
     const WheelOdometry odo = robot_.Step(follower.Step(robot_.ReadRanges(), bumped));
@@ -390,7 +408,7 @@ void ApartmentCleaner::EdgePass(
       while (!recent_bumps.empty() && recent_bumps.front() < travelled - config_.cleaner.edge_stuck_distance)
         recent_bumps.pop_front();
       if (int(recent_bumps.size()) >= config_.cleaner.edge_stuck_bumps) {
-        if (++edge_pass_.wedges >= config_.cleaner.edge_wedges) {
+        if (++wedges >= config_.cleaner.edge_wedges) {
           stuck = true;
           break;
         }
@@ -414,20 +432,29 @@ void ApartmentCleaner::EdgePass(
     // just before the start, a corner usually, is cleaned too).
     if (departed && from_start < config_.cleaner.edge_loop_radius && closed_at < 0.0) closed_at = travelled;
     if (closed_at >= 0.0 && travelled > closed_at + config_.cleaner.edge_loop_overlap) break;
+    const Eigen::Vector2d here = filter_.Estimate().position();
+    if (!reverse && (here - edge_trail_.back()).norm() >= 0.1) edge_trail_.push_back(here);
+    if (departed && std::any_of(meet.begin(), meet.end(), [&](const Eigen::Vector2d& p) {
+          return (p - here).norm() < config_.cleaner.edge_loop_radius;
+        })) {
+      met_trail = true;  // the walls from here on were followed the other way round
+      break;
+    }
     if (travelled > 2.0 && compass_disagreement_ > config_.cleaner.edge_lost_disagreement) {
       lost = true;  // a pass with a lost estimate would never see its start again
       break;
     }
   }
   bumped_ = bumped;
-  edge_pass_.length_m = travelled;
-  edge_pass_.bumps = bumps;
-  edge_pass_.end = closed_at >= 0.0                                    ? "loop_closed"
-                   : lost                                              ? "lost"
-                   : stuck                                             ? "wedged"
-                   : bumps > config_.cleaner.edge_pass_bumps           ? "bumps"
-                   : travelled >= config_.cleaner.edge_pass_length     ? "length"
-                                                                       : "time";
+  (reverse ? edge_pass_.reverse_length_m : edge_pass_.length_m) = travelled;
+  (reverse ? edge_pass_.reverse_bumps : edge_pass_.bumps) = bumps;
+  end = closed_at >= 0.0                                    ? "loop_closed"
+        : met_trail                                         ? "met_trail"
+        : lost                                              ? "lost"
+        : stuck                                             ? "wedged"
+        : bumps > config_.cleaner.edge_pass_bumps           ? "bumps"
+        : travelled >= config_.cleaner.edge_pass_length     ? "length"
+                                                            : "time";
   if (stuck || bumps > config_.cleaner.edge_pass_bumps) {
     const std::vector<Eigen::Vector2d> back = Retrace(1.0);
     SetTransit(TransitPurpose::kRetreat);
@@ -868,6 +895,9 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   }
 
   if (config_.cleaner.edge_pass) EdgePass(plan_to, on_cycle);
+  if (config_.cleaner.edge_pass && config_.cleaner.edge_reverse &&
+      (edge_pass_.end == "wedged" || edge_pass_.end == "bumps") && !OutOfTime())
+    EdgePass(plan_to, on_cycle, true);
   if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
   if (config_.cleaner.edge_pass && edge_pass_.end == "no_way_to_dock" && !OutOfTime()) {
     // The sweeps have taken the body elsewhere (a way to the dock that bumped into the same
@@ -964,8 +994,11 @@ void ApartmentCleaner::SweepUp(
     if (local && (!sp.ok() || sp.approach_m > config_.cleaner.local_sweep_approach ||
                   sp.gain_m2 < config_.cleaner.local_sweep_gain))
       return;
-    if (!sp.ok() && std::isinf(sp.approach_m) && unstuck < 3) {
-      // No station near the estimate (a bump left the body against something): back the way it came.
+    // No station near the estimate (a bump left the body against something): back the way it
+    // came, three times; then the sweep elsewhere by a transit (before, sweeping ended here:
+    // family apartment, min-warping, seed 9, an edge pass wedged among chair legs left no sweeps).
+    const bool none_near = sp.ok() ? !sp.from_near_station : std::isinf(sp.approach_m);
+    if (none_near && unstuck < 3) {
       const std::vector<Eigen::Vector2d> back = Retrace(0.5 * (unstuck + 1));
       ++unstuck;
       if (back.size() >= 2) {

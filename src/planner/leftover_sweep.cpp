@@ -279,7 +279,10 @@ SweepPlan PlanLeftoverSweep(const occupancy::OccupancyGrid2D& belief, const Foot
         if (d <= radius) seeds.push_back({g.Index(c, r), float(d)});
       }
   }
-  if (seeds.empty()) return plan;
+  // None near (the body stands among chair legs, closer to them than a station may): the
+  // nearest worthwhile station anywhere, reached by a transit (below), is the plan; the caller
+  // first backs out of where it stands (SweepPlan::from_near_station).
+  plan.from_near_station = !seeds.empty();
   // The nearest place worth cleaning; when the walk from there cleans too little (a few cells
   // in a corner), its targets are spent and the next nearest is tried.
   for (int attempt = 0; attempt < o.max_starts; ++attempt) {

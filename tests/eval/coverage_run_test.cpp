@@ -93,5 +93,52 @@ TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
   EXPECT_GT(r.transit_by_purpose_m.count("to_part"), 0u);  // the second room is a transit away
 }
 
+// A peg under the range beams (3 cm high: the beams at 5 cm pass over it, the body does not),
+// 0.32 m from the right room's north wall: the edge pass bumps into it, and with
+// edge_pass_bumps = 3 it ends there, as a pass ends that is wedged among chair legs. The walls
+// after it on the loop (the right room's east and south walls, the left room's south wall) are
+// then followed by the pass the other way round from the dock (cleaner.edge_reverse).
+TEST(RunCleaning, AnEdgePassEndedAtAPegIsCompletedTheOtherWayRoundFromTheDock) {
+  world::FloorPlan plan = TwoRooms();
+  world::AddBox(plan, "peg", {4.48, 2.14}, {4.52, 2.18}, 0.03);
+  auto run = [&plan](bool reverse) {
+    CleaningRunConfig c;
+    c.dock = Pose2(0.25, 0.3, kPi / 2);
+    c.sim.noise.eta_left = c.sim.noise.eta_right = c.sim.noise.epsilon = 0.0;
+    c.filter.k_odo = c.filter.k_odo_first_lane = 0.0;
+    c.cleaner.part.corrections = false;
+    c.cleaner.cleaner.corrections = false;
+    c.cleaner.cleaner.max_sim_time = 3 * 3600.0;
+    c.cleaner.cleaner.edge_reverse = reverse;
+    c.cleaner.cleaner.edge_pass_bumps = 3;  // the pass ends at the peg (10 bumps to get past it)
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  };
+  const CleaningRunResult with = run(true), without = run(false);
+  // The band within 0.1 m of the right room's east wall, which the first pass never reached.
+  auto east_band = [](const CleaningRunResult& r) {
+    size_t band = 0, cleaned = 0;
+    const auto& g = r.floor.geometry;
+    for (size_t i = 0; i < g.size(); ++i) {
+      if (!r.floor.cleanable[i] || r.floor.obstacle_distance[i] >= kEdgeBand || g.CellCenter(i).x() < 5.5) continue;
+      ++band;
+      cleaned += r.true_cleaned->passes()[i] > 0;
+    }
+    return band ? double(cleaned) / double(band) : 0.0;
+  };
+  std::printf("first pass %.1f m, %s; the other way round %.1f m, %s; east band %.2f (without: %.2f), coverage %.3f (%.3f)\n",
+              with.edge_pass.length_m, with.edge_pass.end.c_str(), with.edge_pass.reverse_length_m,
+              with.edge_pass.reverse_end.c_str(), east_band(with), east_band(without), with.truth.coverage,
+              without.truth.coverage);
+  // Measured: the first pass ends after 7.8 m at the peg, the other one after 10.8 m at its
+  // other side; the east band 0.81 cleaned against 0.29, coverage 98.2 against 95.5 %.
+  EXPECT_EQ(with.edge_pass.end, "bumps");
+  EXPECT_LT(with.edge_pass.length_m, 12.0);  // it ended at the peg, not round the loop
+  EXPECT_EQ(without.edge_pass.reverse_end, "not run");
+  EXPECT_NE(with.edge_pass.reverse_end, "not run");
+  EXPECT_GT(with.edge_pass.reverse_length_m, 5.0);
+  EXPECT_GT(east_band(with), east_band(without) + 0.2);
+  EXPECT_TRUE(with.returned_home);
+}
+
 }  // namespace
 }  // namespace meander::eval

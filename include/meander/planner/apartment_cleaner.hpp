@@ -186,6 +186,13 @@ struct ApartmentCleanerOptions {
   double edge_wedge_retreat = 0.4;   // [m]
   double edge_bypass_offset = 0.15;  // [m]
   double edge_bypass_length = 1.0;   // [m]
+  // A pass that ended wedged (or at edge_pass_bumps) left the walls beyond the wedge: a second
+  // pass from the dock the other way round (the wall on the other side) reaches them from their
+  // other end, and ends where it meets the first pass's trail (edge_loop_radius of it). Measured:
+  // family apartment, min-warping, seeds 9 and 10, the first pass wedged among chair legs after
+  // 47 and 22 m of about 95, and the living room's and the master bedroom's walls were never
+  // followed (83.4 and 84.1 % against 88-90 % for the other seeds).
+  bool edge_reverse = true;
   // [rad] the pass ends when the homing compass against the map nodes disagrees with the
   // estimate by this much on average (running mean over about 100 landmarks, each clipped at
   // 0.5 rad): the estimate is lost in the robot's own map, and a pass that cannot see its start
@@ -295,6 +302,7 @@ struct ApartmentCleanerOptions {
     v("edge_wedge_retreat", edge_wedge_retreat, 0.0, 5.0, "backed out along the trail when wedged [m] (0.4)");
     v("edge_bypass_offset", edge_bypass_offset, 0.0, 1.0, "after a wedge the wall is followed this much further off [m] (0.15)");
     v("edge_bypass_length", edge_bypass_length, 0.0, 20.0, "... for this far [m] (1)");
+    v("edge_reverse", edge_reverse, "an edge pass that ended wedged is followed by one from the dock the other way round, up to the first one's trail (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -370,6 +378,12 @@ struct EdgePassRecord {
   int bumps = 0;
   int wedges = 0;  // times wedged; the pass backed out and went round, or ended at the last
   std::string end = "not run";  // loop_closed, lost, wedged, bumps, length, time, no_way_to_dock, no_wall
+  // The pass the other way round after a wedge (ApartmentCleanerOptions::edge_reverse); its end
+  // may also be met_trail (it reached the first pass's trail).
+  double reverse_length_m = 0.0;
+  int reverse_bumps = 0;
+  int reverse_wedges = 0;
+  std::string reverse_end = "not run";
 };
 
 struct DecisionRecord {
@@ -454,9 +468,11 @@ class ApartmentCleaner {
   // To the dock: planned paths around what the way bumped into, retraces out of tight corners,
   // the trail home (return_attempts). True when it got there by its own estimate.
   bool DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
-  // The edge pass (edge_pass): to the dock, then along the walls until the loop closes.
+  // The edge pass (edge_pass): to the dock, then along the walls until the loop closes. reverse:
+  // the pass the other way round after a wedge (edge_reverse), from the dock facing away from
+  // the first pass's heading, until it meets the first pass's trail.
   void EdgePass(const PlanTo& plan_to,
-                const std::function<void(const CleanerStatus&)>& on_cycle);
+                const std::function<void(const CleanerStatus&)>& on_cycle, bool reverse = false);
   // After a motion of the body: occupancy scans every scan_spacing, homing corrections against
   // the map nodes around the estimate every transit_correction_distance (transits, edge pass).
   void UpdateOnTheWay(double moved, double* since_scan, double* since_correction);
@@ -527,6 +543,7 @@ class ApartmentCleaner {
   double search_spacing_now_;                  // [m] search_spacing, doubled after each fruitless search
   std::vector<RelocalizationRecord> relocalization_records_;
   EdgePassRecord edge_pass_;
+  std::vector<Eigen::Vector2d> edge_trail_;  // the first edge pass's estimated path, every 0.1 m
   bool bumped_ = false;  // the last motion ended at the bumper
   CleanerStatus status_;
   std::function<void(const DecisionSnapshot&)> observer_;

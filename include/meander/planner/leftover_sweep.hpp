@@ -17,8 +17,9 @@
 // (ties: straight on), and when no neighbour cleans any, the shortest station path (Dijkstra,
 // at most `max_approach`) to the nearest station that cleans at least `min_station_cells`. It
 // ends after `max_length` or when nothing is left in reach. The first station is the nearest
-// along stations from the robot, or, when none is left there, the nearest by straight line
-// anywhere (approach_m > max_approach: the caller gets there by a transit). A pure function:
+// along stations from the robot, or, when none is left there (or no station lies within
+// seed_radius of the robot), the nearest by straight line anywhere (approach_m > max_approach:
+// the caller gets there by a transit). A pure function:
 // same maps, same path.
 
 #include <vector>
@@ -74,6 +75,9 @@ struct SweepPlan {
   double gain_m2 = 0.0;    // target floor the path cleans, by the disk model
   double length_m = 0.0;   // along path
   double approach_m = 0.0;  // station path from `from` to path.front() (+inf: none; 0: from is a station)
+  // False: no station lies within seed_radius of `from`; the plan starts at the nearest
+  // worthwhile station anywhere (approach_m > max_approach: by a transit).
+  bool from_near_station = true;
   bool ok() const { return !path.empty(); }
 };
 
