@@ -20,18 +20,24 @@ world::FloorPlan TwoRooms() {
   return plan;
 }
 
-// The first part cleans the left room; only a doorway candidate (a first lane straight on from
-// the last lane's nodes, through the door) can reach the right room.
-TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
-  const world::FloorPlan plan = TwoRooms();
+// The dock in the left room beside its left wall, heading north. Perfect odometry, so that a
+// test is about the planner (fast and seed-independent).
+CleaningRunConfig PerfectOdometryAtTheLeftWall() {
   CleaningRunConfig c;
   c.dock = Pose2(0.25, 0.3, kPi / 2);
-  // Perfect odometry, so that the test is about the planner (fast and seed-independent).
   c.sim.noise.eta_left = c.sim.noise.eta_right = c.sim.noise.epsilon = 0.0;
   c.filter.k_odo = c.filter.k_odo_first_lane = 0.0;
   c.cleaner.part.corrections = false;
   c.cleaner.cleaner.corrections = false;
   c.cleaner.cleaner.max_sim_time = 3 * 3600.0;
+  return c;
+}
+
+// The first part cleans the left room; only a doorway candidate (a first lane straight on from
+// the last lane's nodes, through the door) can reach the right room.
+TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
+  const world::FloorPlan plan = TwoRooms();
+  CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
   c.cleaner.candidates.doorway_candidates = true;
   const CleaningRunResult r =
       RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
@@ -102,13 +108,7 @@ TEST(RunCleaning, AnEdgePassEndedAtAPegIsCompletedTheOtherWayRoundFromTheDock) {
   world::FloorPlan plan = TwoRooms();
   world::AddBox(plan, "peg", {4.48, 2.14}, {4.52, 2.18}, 0.03);
   auto run = [&plan](bool reverse) {
-    CleaningRunConfig c;
-    c.dock = Pose2(0.25, 0.3, kPi / 2);
-    c.sim.noise.eta_left = c.sim.noise.eta_right = c.sim.noise.epsilon = 0.0;
-    c.filter.k_odo = c.filter.k_odo_first_lane = 0.0;
-    c.cleaner.part.corrections = false;
-    c.cleaner.cleaner.corrections = false;
-    c.cleaner.cleaner.max_sim_time = 3 * 3600.0;
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
     c.cleaner.cleaner.edge_reverse = reverse;
     c.cleaner.cleaner.edge_pass_bumps = 3;  // the pass ends at the peg (10 bumps to get past it)
     return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
