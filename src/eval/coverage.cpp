@@ -191,22 +191,55 @@ std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOpti
   for (size_t i = 0; i < g.size(); ++i)
     if (label[i] == best) centroid += g.CellCenter(i);
   centroid /= double(sizes[best]);
-  // Beside a wall: clearance within a cell of the body plus the gap.
+  // The wall's normal from the clearance gradient; the dock faces along the wall (wall on the left).
+  auto cl_at = [&](int cc, int rr) { return g.Contains(cc, rr) ? clearance(cc, rr) : 0.0; };
+  auto heading_at = [&](int c, int r) {
+    Eigen::Vector2d grad(cl_at(c + 1, r) - cl_at(c - 1, r), cl_at(c, r + 1) - cl_at(c, r - 1));
+    if (grad.norm() < 1e-9) grad = Eigen::Vector2d(1.0, 0.0);
+    grad.normalize();  // points away from the wall
+    return std::atan2(grad.x(), -grad.y());  // grad rotated by +90 degrees
+  };
+  // Beside a wall: clearance within a cell of the body plus the gap. Beside a straight one: the
+  // same clearance kStraight ahead and behind along the heading, so that the side beams see a
+  // wall there and the edge pass can start from it. The nearest obstacle of a cell by a door
+  // jamb's end is the end itself; a dock there (HouseExpo 1f99..., hrl_house, session 16) faced
+  // round the jamb, and the edge pass found no wall beside the dock and never ran.
+  constexpr double kStraight = 0.3;  // [m]
   const double target = o.robot_radius + wall_gap;
-  size_t pick = g.size();
-  double pick_d = 1e300;
-  for (size_t i = 0; i < g.size(); ++i) {
-    if (label[i] != best) continue;
-    const int c = int(i % size_t(g.width)), r = int(i / size_t(g.width));
+  auto beside_wall = [&](int c, int r) {
     const double cl = clearance(c, r);
-    if (cl < target || cl > target + g.resolution) continue;
-    const double d = (g.CellCenter(i) - centroid).norm();
-    if (d < pick_d) {
-      pick_d = d;
-      pick = i;
+    return cl >= target && cl <= target + g.resolution;
+  };
+  auto beside_straight_wall = [&](int c, int r) {
+    const double h = heading_at(c, r);
+    const Eigen::Vector2d p = g.CellCenter(c, r), u(std::cos(h), std::sin(h));
+    for (const double s : {-kStraight, kStraight}) {
+      int qc = 0, qr = 0;
+      const Eigen::Vector2d q = p + s * u;
+      g.CellOf(q.x(), q.y(), &qc, &qr);
+      if (!g.Contains(qc, qr)) return false;
+      const double cl = cl_at(qc, qr);
+      if (cl < target - g.resolution || cl > target + 2 * g.resolution) return false;
     }
+    return true;
+  };
+  size_t pick = g.size();
+  for (const bool straight : {true, false}) {
+    double pick_d = 1e300;
+    for (size_t i = 0; i < g.size(); ++i) {
+      if (label[i] != best) continue;
+      const int c = int(i % size_t(g.width)), r = int(i / size_t(g.width));
+      if (!beside_wall(c, r)) continue;
+      const double d = (g.CellCenter(i) - centroid).norm();
+      if (d < pick_d && (!straight || beside_straight_wall(c, r))) {
+        pick_d = d;
+        pick = i;
+      }
+    }
+    if (pick != g.size()) break;
   }
   if (pick == g.size()) {  // no wall near enough anywhere: the centroid-nearest cell of the region
+    double pick_d = 1e300;
     for (size_t i = 0; i < g.size(); ++i)
       if (label[i] == best && (g.CellCenter(i) - centroid).norm() < pick_d) {
         pick_d = (g.CellCenter(i) - centroid).norm();
@@ -214,14 +247,8 @@ std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOpti
       }
   }
   const int c = int(pick % size_t(g.width)), r = int(pick / size_t(g.width));
-  // The wall's normal from the clearance gradient; the dock faces along the wall (wall on the left).
-  auto cl_at = [&](int cc, int rr) { return g.Contains(cc, rr) ? clearance(cc, rr) : 0.0; };
-  Eigen::Vector2d grad(cl_at(c + 1, r) - cl_at(c - 1, r), cl_at(c, r + 1) - cl_at(c, r - 1));
-  if (grad.norm() < 1e-9) grad = Eigen::Vector2d(1.0, 0.0);
-  grad.normalize();  // points away from the wall
-  const double heading = std::atan2(grad.x(), -grad.y());  // grad rotated by +90 degrees
   const Eigen::Vector2d p = g.CellCenter(c, r);
-  return Pose2(p.x(), p.y(), WrapAngle(heading));
+  return Pose2(p.x(), p.y(), WrapAngle(heading_at(c, r)));
 }
 
 }  // namespace meander::eval

@@ -8,6 +8,7 @@
 #include "meander/eval/coverage_drawing.hpp"
 #include "meander/io/atomic_file.hpp"
 #include "meander/world/floor_plan_builder.hpp"
+#include "meander/world/range_sensor.hpp"
 
 namespace meander::eval {
 namespace {
@@ -123,6 +124,32 @@ TEST(Coverage, PictureAndCountMapAreWritten) {
   const std::string pgm = io::ReadFile((dir / "coverage.pgm").string());
   EXPECT_EQ(pgm.substr(0, 2), "P5");
   EXPECT_NE(io::ReadFile((dir / "coverage.yaml").string()).find("mode: raw"), std::string::npos);
+}
+
+// A plan without a dock: two 3 m x 2.5 m rooms joined by a 0.8 m door in the middle, so that the
+// free region's centroid lies in the door. The dock is chosen beside a straight wall: the side
+// beams at 90 and 60 degrees (the wall on the left) both see one wall at the body's radius plus
+// the gap, as the edge pass needs to start. The cell nearest the centroid at that clearance lies
+// by the door jamb's end, whose 60 degree beam looks past the jamb.
+TEST(Coverage, AChosenDockStandsBesideAStraightWallNotByADoorJambsEnd) {
+  world::FloorPlan plan = world::MakeRectangleRoom(6.1, 2.5, 2.5, 0.02);
+  world::SetCellsInRect(plan, {3.0, 0.0}, {3.1, 2.5}, world::CellClass::kOccupied);
+  world::SetCellsInRect(plan, {3.0, 0.85}, {3.1, 1.65}, world::CellClass::kFree);
+  world::RebuildSpans(plan);
+  const CoverageOptions o;
+  const std::optional<Pose2> dock = ChooseDock(plan, o);
+  ASSERT_TRUE(dock.has_value());
+  EXPECT_EQ(ChooseDock(plan, o)->x, dock->x);  // deterministic
+  const RangeScan scan = world::ExpectedRanges(plan, *dock, world::RangeSensorOptions{});
+  double r90 = -1.0, r60 = -1.0;
+  for (const RangeReading& r : scan.readings) {
+    if (!r.hit) continue;
+    if (std::abs(AngleDiff(r.bearing, kPi / 2)) < 0.01) r90 = r.range;
+    if (std::abs(AngleDiff(r.bearing, kPi / 3)) < 0.01) r60 = r.range;
+  }
+  const double beside = o.robot_radius + 0.05;  // ChooseDock's default wall_gap
+  EXPECT_NEAR(r90, beside, 0.03) << "dock " << dock->x << ", " << dock->y << ", " << dock->theta;
+  EXPECT_NEAR(r60, r90 / std::sin(kPi / 3), 0.03) << "dock " << dock->x << ", " << dock->y << ", " << dock->theta;
 }
 
 }  // namespace
