@@ -218,7 +218,7 @@ std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOpti
       const Eigen::Vector2d q = p + s * u;
       g.CellOf(q.x(), q.y(), &qc, &qr);
       if (!g.Contains(qc, qr)) return false;
-      const double cl = cl_at(qc, qr);
+      const double cl = clearance(qc, qr);
       if (cl < target - g.resolution || cl > target + 2 * g.resolution) return false;
     }
     return true;

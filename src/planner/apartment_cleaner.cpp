@@ -354,15 +354,7 @@ void ApartmentCleaner::EdgePass(
     end = "no_way_to_dock";
     return;
   }
-  if (reverse) {
-    const double heading = WrapAngle(dock_.theta + kPi);
-    for (int i = 0; i < 400 && !OutOfTime() && std::abs(AngleDiff(heading, filter_.Estimate().theta)) > 0.03; ++i) {
-      const WheelOdometry odo = robot_.Step(control::TurnOnSpot(heading, filter_.Estimate(), config_.follower.turn_speed,
-                                                                config_.robot.half_axle, robot_.CycleTime()));
-      filter_.Predict(odo, filter_.options().k_odo);
-      Cycle(on_cycle);
-    }
-  }
+  if (reverse) TurnOnSpotTo(WrapAngle(dock_.theta + kPi), 0.03, 400, true, on_cycle);
   // The wall is on the side the beams see it nearer.
   const RangeScan scan = robot_.ReadRanges();
   double left = std::numeric_limits<double>::infinity(), right = left;
@@ -607,13 +599,7 @@ void ApartmentCleaner::Escape(const std::function<void(const CleanerStatus&)>& o
   const double v = config_.follower.speed, dt = robot_.CycleTime();
   const double start_heading = filter_.Estimate().theta;
   for (int k = 1; k <= 8 && !OutOfTime(); ++k) {
-    const double heading = WrapAngle(start_heading + k * kPi / 4);
-    for (int i = 0; i < 200 && std::abs(AngleDiff(heading, filter_.Estimate().theta)) > 0.05; ++i) {
-      const WheelOdometry odo = robot_.Step(control::TurnOnSpot(heading, filter_.Estimate(), config_.follower.turn_speed,
-                                                                config_.robot.half_axle, dt));
-      filter_.Predict(odo, filter_.options().k_odo);
-      Cycle(on_cycle);
-    }
+    TurnOnSpotTo(WrapAngle(start_heading + k * kPi / 4), 0.05, 200, false, on_cycle);
     bool bumped = false;
     const int n = int(std::ceil(config_.cleaner.escape_distance / (v * dt)));
     for (int i = 0; i < n && !bumped; ++i) {
@@ -629,6 +615,18 @@ void ApartmentCleaner::Escape(const std::function<void(const CleanerStatus&)>& o
     }
   }
   bumped_ = true;
+}
+
+void ApartmentCleaner::TurnOnSpotTo(double heading, double tolerance, int max_cycles, bool stop_at_time_limit,
+                                    const std::function<void(const CleanerStatus&)>& on_cycle) {
+  for (int i = 0; i < max_cycles && !(stop_at_time_limit && OutOfTime()) &&
+                  std::abs(AngleDiff(heading, filter_.Estimate().theta)) > tolerance;
+       ++i) {
+    const WheelOdometry odo = robot_.Step(control::TurnOnSpot(heading, filter_.Estimate(), config_.follower.turn_speed,
+                                                              config_.robot.half_axle, robot_.CycleTime()));
+    filter_.Predict(odo, filter_.options().k_odo);
+    Cycle(on_cycle);
+  }
 }
 
 void ApartmentCleaner::BackOff(const std::function<void(const CleanerStatus&)>& on_cycle) {

@@ -73,9 +73,9 @@ CoverageReport EvaluateCoverage(const CleanableFloor& floor, const occupancy::Po
 
 // A dock for a plan without one (issue 5): a collision-free pose beside a wall, heading along it,
 // in the largest connected free region; deterministic (the candidate nearest the region's
-// centroid, ties by cell index). Beside a straight wall (the same clearance 0.3 m ahead and
-// behind) where there is one, so that the side beams see the wall the edge pass starts from. The body keeps wall_gap [m] from the wall. nullopt when no
-// collision-free position exists.
+// centroid, ties by cell index), beside a straight wall (the same clearance 0.3 m ahead and
+// behind) where there is one, so that the side beams see the wall the edge pass starts from.
+// The body keeps wall_gap [m] from the wall. nullopt when no collision-free position exists.
 std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOptions& options, double wall_gap = 0.05);
 
 }  // namespace meander::eval

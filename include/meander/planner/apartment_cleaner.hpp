@@ -481,6 +481,10 @@ class ApartmentCleaner {
   // Wedged: turns to each of eight headings and drives escape_distance until a drive does not
   // bump (bumped_ says whether one did).
   void Escape(const std::function<void(const CleanerStatus&)>& on_cycle);
+  // Turns on the spot toward `heading` (estimate) until within `tolerance` [rad], for at most
+  // `max_cycles` cycles; stop_at_time_limit: also stops when the time is up.
+  void TurnOnSpotTo(double heading, double tolerance, int max_cycles, bool stop_at_time_limit,
+                    const std::function<void(const CleanerStatus&)>& on_cycle);
   // Reverses `backoff` metres (after the bumper fired): the body leaves the contact.
   void BackOff(const std::function<void(const CleanerStatus&)>& on_cycle);
   // The last metres home by visual homing on the view stored at the dock (map node 0).
