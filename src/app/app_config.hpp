@@ -38,6 +38,7 @@ struct AppConfig {
   planner::TransitPlannerOptions transit;       // OMPL transit paths (§10.1)
   planner::PartCandidateOptions candidates;     // next-part candidates (§10.1)
   planner::AreaVsTransitOptions objective;      // their scoring
+  planner::GainTrustOptions gain_trust;         // how far their predicted gains are trusted
   planner::PathFollowerOptions follower;        // transit path following
   planner::LeftoverSweepOptions sweep;          // sweeping up what the parts left
   planner::WallFollowerOptions wall_follower;   // the edge pass along the walls
@@ -62,6 +63,7 @@ struct AppConfig {
     s.push_back(MakeOptionSection("transit", transit));
     s.push_back(MakeOptionSection("candidates", candidates));
     s.push_back(MakeOptionSection("objective", objective));
+    s.push_back(MakeOptionSection("gain_trust", gain_trust));
     s.push_back(MakeOptionSection("follower", follower));
     s.push_back(MakeOptionSection("sweep", sweep));
     s.push_back(MakeOptionSection("wall_follower", wall_follower));

@@ -112,6 +112,7 @@ void RegisterCleanCommand(CLI::App& app) {
     c.cleaner.transit = config.transit;
     c.cleaner.candidates = config.candidates;
     c.cleaner.objective = config.objective;
+    c.cleaner.gain_trust = config.gain_trust;
     c.cleaner.follower = config.follower;
     c.cleaner.sweep = config.sweep;
     c.cleaner.wall_follower = config.wall_follower;
@@ -229,6 +230,17 @@ void RegisterCleanCommand(CLI::App& app) {
       failed_plans += d.plans_failed;
     }
     const double transit_share = r.path_length_m > 0 ? r.transit_length_m / r.path_length_m : 0.0;
+    // What the planner predicted its parts would clean against what they did (by its belief),
+    // and how many it chose while it distrusted their kind's predictions (gain_trust.hpp).
+    double predicted_m2 = 0.0, realised_m2 = 0.0, lowest_trust = 1.0;
+    int distrusted = 0;
+    for (const auto& p : r.parts) {
+      if (p.predicted_gain_m2 <= 0.0) continue;
+      predicted_m2 += p.predicted_gain_m2;
+      realised_m2 += p.belief_gain_m2;
+      distrusted += p.gain_trust < 1.0;
+      lowest_trust = std::min(lowest_trust, p.gain_trust);
+    }
     nlohmann::json m = {
         {"plan", plan.source},
         {"seed", flags->seed},
@@ -294,6 +306,10 @@ void RegisterCleanCommand(CLI::App& app) {
         {"planner_decision_max_s", decision_max},
         {"ompl_total_s", ompl_sum},
         {"transit_plans_failed", failed_plans},
+        {"parts_predicted_m2", predicted_m2},
+        {"parts_realised_m2", realised_m2},
+        {"parts_distrusted", distrusted},
+        {"parts_lowest_trust", lowest_trust},
     };
     nlohmann::json by_motion = nlohmann::json::object();
     for (const eval::MotionShare& ms : r.by_motion)
@@ -331,6 +347,12 @@ void RegisterCleanCommand(CLI::App& app) {
       sum << sep << purpose << " " << Fixed(length, 1) << " m";
       sep = ", ";
     }
+    sum << "\n";
+    sum << "parts after the first: predicted " << Fixed(predicted_m2, 1) << " m^2, cleaned " << Fixed(realised_m2, 1)
+        << " m^2 by the robot's account";
+    if (distrusted > 0)
+      sum << "; " << distrusted << " chosen while their kind's predictions were distrusted (trust down to "
+          << Fixed(lowest_trust, 2) << ")";
     sum << "\n";
     sum << "edge pass along the walls: " << Fixed(r.edge_pass.length_m, 1) << " m, " << r.edge_pass.bumps
         << " bumps, " << r.edge_pass.wedges << " times wedged (backed out, went round), ended: " << r.edge_pass.end;

@@ -166,7 +166,8 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
                      {"lanes", p.lanes},
                      {"nodes", p.nodes},
                      {"predicted_gain_m2", p.predicted_gain_m2},
-                     {"belief_gain_m2", p.belief_gain_m2}});
+                     {"belief_gain_m2", p.belief_gain_m2},
+                     {"gain_trust", p.gain_trust}});
   r.topomap_json = nlohmann::json{{"nodes", nodes}, {"parts", parts}}.dump(1) + "\n";
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

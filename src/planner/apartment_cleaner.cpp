@@ -664,12 +664,14 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     return p;
   };
   const PartCandidateGenerator generator(config_.candidates);
-  const AreaVsTransitObjective objective(config_.objective);
   int next_id = 1;
   while (next_id < config_.cleaner.max_parts && !OutOfTime()) {
     if (bumped_) BackOff(on_cycle);
     const auto t0 = std::chrono::steady_clock::now();
     DecisionRecord decision;
+    const GainTrust trust(outcomes_, config_.gain_trust);
+    decision.gain_trust = trust.Lowest();
+    const AreaVsTransitObjective objective(config_.objective, trust);
     const occupancy::OccupancyGrid2D grid = BeliefGrid();
     const FootprintChecker checker(grid, config_.robot.radius());
     // The candidates see the bumper contacts as obstacles (lanes are not proposed through a leg
@@ -886,7 +888,9 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     rec.parent = cand.parent_part;
     rec.border = ToString(cand.border);
     rec.predicted_gain_m2 = cand.gain_m2;
+    rec.gain_trust = trust.For(cand.border);
     if (!RunPart(spec, on_cycle, rec, max_lanes)) Drop(cand.start, config_.cleaner.max_drops);
+    outcomes_.push_back({cand.border, cand.gain_m2, parts_.back().belief_gain_m2});
     stuck_ = 0;
     // The strips this part left along walls and furniture, while the estimate is fresh.
     if (config_.cleaner.local_sweeps > 0) SweepUp(plan_to, on_cycle, true);

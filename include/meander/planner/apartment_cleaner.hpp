@@ -29,6 +29,7 @@
 #include "meander/meander/meander_part_options.hpp"
 #include "meander/occupancy/occupancy_map.hpp"
 #include "meander/occupancy/port_coverage.hpp"
+#include "meander/planner/gain_trust.hpp"
 #include "meander/planner/leftover_sweep.hpp"
 #include "meander/planner/part_candidate_generator.hpp"
 #include "meander/planner/part_objective.hpp"
@@ -143,12 +144,16 @@ struct ApartmentCleanerOptions {
   // furniture, corners, narrow passages) before going home; at most max_sweeps sweeps per run.
   bool sweeps = true;
   int max_sweeps = 400;
+  // Sweeping ends after this many sweeps in a row that clean less than sweep.min_gain. 20 was
+  // measured (session 17): perfect localisation +0.3 / +0.1 / +1.1 points (studio / apartment_a /
+  // family, seeds 1-5) for 9-47 min more; min-warping, 10 seeds, +0.1 / 0 / +0.3 but one family
+  // run undocked (seed 10: twenty failed transits to sweeps, then lost on the way home).
   int max_fruitless_sweeps = 6;
   // After each part, up to local_sweeps sweeps of the floor it left right beside it (starting
   // within local_sweep_approach, worth local_sweep_gain), while the estimate is fresh. 0: off.
   int local_sweeps = 0;
   double local_sweep_approach = 0.5;  // [m]
-  double local_sweep_gain = 0.2;      // [m^2]  // sweeping ends after this many in a row that clean less than sweep.min_gain
+  double local_sweep_gain = 0.2;      // [m^2]
   double sweep_lookahead = 0.1;  // [m] pure-pursuit look-ahead on sweep paths (they hug walls)
   double sweep_bump_radius = 0.4;  // [m] a sweep stopped by the bumper leaves its targets this near
   // On sweeps, a wall the side beams (±90°, ±60°) see parallel within reach pulls the body to
@@ -316,6 +321,7 @@ struct ApartmentCleanerConfig {
   TransitPlannerOptions transit;
   PartCandidateOptions candidates;
   AreaVsTransitOptions objective;
+  GainTrustOptions gain_trust;
   PathFollowerOptions follower;
   LeftoverSweepOptions sweep;
   WallFollowerOptions wall_follower;
@@ -357,6 +363,7 @@ struct PartRecord {
   int nodes = 0;
   double predicted_gain_m2 = 0.0;
   double belief_gain_m2 = 0.0;  // what the belief says it cleaned
+  double gain_trust = 1.0;      // the planner's trust in its kind's predicted gains when it chose the part (gain_trust.hpp)
 };
 
 // What the planner saw and chose at one decision, for a caller that wants to look (pictures of
@@ -393,6 +400,7 @@ struct DecisionRecord {
   int ranked = 0;
   int plans_failed = 0;
   bool chosen = false;
+  double gain_trust = 1.0;          // the lowest factor on a kind's predicted gains (gain_trust.hpp)
 };
 
 class ApartmentCleaner {
@@ -512,6 +520,7 @@ class ApartmentCleaner {
   std::unique_ptr<occupancy::PortCoverage> fine_cleaned_;  // the same at fine_cleaned_resolution (sweeps)
   std::vector<Pose2> estimated_path_;
   std::vector<PartRecord> parts_;
+  std::vector<PartGainOutcome> outcomes_;  // the parts candidates proposed: predicted and realised gain
   std::vector<DecisionRecord> decisions_;
   struct DroppedStart {
     Pose2 start;           // the candidate's start

@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "meander/planner/gain_trust.hpp"
 #include "meander/planner/part_candidate.hpp"
 
 namespace meander::planner {
@@ -42,19 +43,23 @@ struct AreaVsTransitOptions {
   }
 };
 
-// score = gain - transit_weight * transit_length: the net area, in m^2.
+// score = trust * gain - transit_weight * transit_length: the net area, in m^2. The trust of the
+// candidate's kind, in (0, 1], discounts predicted gains the last parts of that kind did not
+// realise (gain_trust.hpp); by default 1: as predicted.
 class AreaVsTransitObjective : public PartObjective {
  public:
-  explicit AreaVsTransitObjective(const AreaVsTransitOptions& options = {}) : options_(options) {}
+  explicit AreaVsTransitObjective(const AreaVsTransitOptions& options = {}, const GainTrust& trust = {})
+      : options_(options), trust_(trust) {}
   double Score(const PartCandidate& c, double transit_length) const override {
-    return c.gain_m2 - options_.transit_weight * transit_length;
+    return trust_.For(c.border) * c.gain_m2 - options_.transit_weight * transit_length;
   }
   bool Worthwhile(const PartCandidate& c) const override {
-    return c.gain_m2 >= options_.min_gain && c.gain_m2 >= options_.min_new_share * c.swept_m2;
+    return trust_.For(c.border) * c.gain_m2 >= options_.min_gain && c.gain_m2 >= options_.min_new_share * c.swept_m2;
   }
 
  private:
   AreaVsTransitOptions options_;
+  GainTrust trust_;
 };
 
 }  // namespace meander::planner
