@@ -13,7 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <queue>
+#include <vector>
 
 #include "meander/core/random.hpp"
 
@@ -105,6 +108,71 @@ class SeededSimplifier : public og::PathSimplifier {
     rng_.setLocalSeed(seed);
   }
 };
+
+// The shortest 8-connected path over belief cells valid with `margin` from s's cell to g's cell
+// (A*, a diagonal step only with both side cells valid), as s, the cell centres between, g; empty
+// when there is none or s or g does not join its cell's centre by a valid segment.
+std::vector<Eigen::Vector2d> GridPath(const FootprintChecker& checker, const Eigen::Vector2d& s,
+                                      const Eigen::Vector2d& g, double margin) {
+  const auto& geo = checker.geometry();
+  int sc = 0, sr = 0, gc = 0, gr = 0;
+  geo.CellOf(s.x(), s.y(), &sc, &sr);
+  geo.CellOf(g.x(), g.y(), &gc, &gr);
+  if (!geo.Contains(sc, sr) || !geo.Contains(gc, gr)) return {};
+  auto valid = [&](int c, int r) { return geo.Contains(c, r) && checker.IsValid(geo.CellCenter(c, r), margin); };
+  if (!valid(sc, sr) || !valid(gc, gr)) return {};
+  const size_t n = size_t(geo.width) * size_t(geo.height);
+  std::vector<float> cost(n, std::numeric_limits<float>::infinity());
+  std::vector<long> parent(n, -1);
+  std::vector<uint8_t> closed(n, 0);
+  using Item = std::pair<float, size_t>;  // (cost + heuristic, cell)
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  const Eigen::Vector2d goal_centre = geo.CellCenter(gc, gr);
+  auto h = [&](int c, int r) { return float((geo.CellCenter(c, r) - goal_centre).norm()); };
+  const size_t start = geo.Index(sc, sr), target = geo.Index(gc, gr);
+  cost[start] = 0.0f;
+  open.push({h(sc, sr), start});
+  const float res = float(geo.resolution), diag = float(std::sqrt(2.0) * geo.resolution);
+  while (!open.empty()) {
+    const size_t i = open.top().second;
+    open.pop();
+    if (closed[i]) continue;
+    closed[i] = 1;
+    if (i == target) break;
+    const int c = int(i % size_t(geo.width)), r = int(i / size_t(geo.width));
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if ((dc == 0 && dr == 0) || !valid(c + dc, r + dr)) continue;
+        if (dc != 0 && dr != 0 && !(valid(c + dc, r) && valid(c, r + dr))) continue;
+        const size_t j = geo.Index(c + dc, r + dr);
+        const float nd = cost[i] + (dc != 0 && dr != 0 ? diag : res);
+        if (nd < cost[j]) {
+          cost[j] = nd;
+          parent[j] = long(i);
+          open.push({nd + h(c + dc, r + dr), j});
+        }
+      }
+  }
+  if (!closed[target]) return {};
+  std::vector<Eigen::Vector2d> path{g};
+  for (long j = long(target); j >= 0; j = parent[size_t(j)]) path.push_back(geo.CellCenter(size_t(j)));
+  path.push_back(s);
+  std::reverse(path.begin(), path.end());
+  if (!checker.IsSegmentValid(path[0], path[1], margin) ||
+      !checker.IsSegmentValid(path[path.size() - 2], path.back(), margin))
+    return {};
+  return path;
+}
+
+double Length(const og::PathGeometric& path) {
+  double sum = 0.0;
+  for (size_t i = 1; i < path.getStateCount(); ++i) {
+    const auto* a = path.getState(i - 1)->as<ob::RealVectorStateSpace::StateType>();
+    const auto* b = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
+    sum += std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]);
+  }
+  return sum;
+}
 
 // The nearest point to p (cell centres, ties by index) with the full margin, reachable from p on
 // a straight segment valid with the end margin.
@@ -226,12 +294,31 @@ TransitResult TransitPlanner::Plan(const FootprintChecker& checker, const Eigen:
       return result;
     }
     auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    if (o.simplify) {
-      SeededSimplifier simplifier(si, seed ^ 0x5bd1e995u);
-      simplifier.reduceVertices(*path);
-      simplifier.shortcutPath(*path);
-      simplifier.collapseCloseVertices(*path);
-      simplifier.reduceVertices(*path);
+    SeededSimplifier simplifier(si, seed ^ 0x5bd1e995u);
+    auto simplify = [&simplifier](og::PathGeometric& p) {
+      simplifier.reduceVertices(p);
+      simplifier.shortcutPath(p);
+      simplifier.collapseCloseVertices(p);
+      simplifier.reduceVertices(p);
+    };
+    if (o.simplify) simplify(*path);
+    if (o.grid_guide) {
+      // RRT-Connect's tree finds a way, but often round the far side of a table or through the
+      // next room, and shortcuts keep that way (family apartment, perfect localisation, seed 1:
+      // the simplified paths were 1.72 x the belief grid's shortest paths in total). The grid's
+      // shortest path over the same validity, simplified by OMPL the same way, is taken instead
+      // when it is shorter; both pass the same dense check below.
+      const std::vector<Eigen::Vector2d> cells = GridPath(checker, *s, *g, o.margin);
+      if (cells.size() >= 2) {
+        og::PathGeometric guided(si);
+        ob::ScopedState<ob::RealVectorStateSpace> p(space);
+        for (const Eigen::Vector2d& q : cells) {
+          SetXY(p, q);
+          guided.append(p.get());
+        }
+        if (o.simplify) simplify(guided);
+        if (Length(guided) < Length(*path)) *path = guided;
+      }
     }
     for (size_t i = 0; i < path->getStateCount(); ++i) {
       const auto* v = path->getState(i)->as<ob::RealVectorStateSpace::StateType>();

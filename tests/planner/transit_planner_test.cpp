@@ -134,3 +134,40 @@ TEST(TransitPlanner, StartCloseToAWallIsLeftOnAStraightSegment) {
 
 }  // namespace
 }  // namespace meander::planner
+
+namespace meander::planner {
+namespace {
+
+// A 6 m x 4 m room with a 2 m x 2.6 m island in the middle (x 2-4, y 0.8-3.4): from (1, 1.5) to
+// (5, 1.5) the way below the island is about 4.7 m, the way above about 6.6 m.
+occupancy::OccupancyGrid2D RoomWithIsland() {
+  auto g = MakeBelief(-0.5, -0.5, 7.0, 5.0, 0.05, CellState::kUnknown);
+  AddRoom(g, {0.0, 0.0}, {6.0, 4.0});
+  SetRect(g, {2.0, 0.8}, {4.0, 3.4}, CellState::kOccupied);
+  return g;
+}
+
+TEST(TransitPlanner, TheGridGuideTakesTheShortWayRoundAnIslandForEverySeed) {
+  const auto belief = RoomWithIsland();
+  const FootprintChecker checker(belief, kRadius);
+  TransitPlannerOptions guided, unguided;
+  guided.grid_guide = true;
+  unguided.grid_guide = false;
+  const TransitPlanner guided_planner(guided), unguided_planner(unguided);
+  int long_way = 0;
+  for (uint32_t seed = 1; seed <= 20; ++seed) {
+    const TransitResult g = guided_planner.Plan(checker, {1.0, 1.5}, {5.0, 1.5}, seed);
+    ASSERT_EQ(g.status, TransitStatus::kExact) << "seed " << seed;
+    EXPECT_TRUE(PathCollisionFree(belief, g)) << "seed " << seed;
+    EXPECT_LT(g.length, 5.0) << "seed " << seed;
+    const TransitResult u = unguided_planner.Plan(checker, {1.0, 1.5}, {5.0, 1.5}, seed);
+    ASSERT_EQ(u.status, TransitStatus::kExact) << "seed " << seed;
+    EXPECT_LE(g.length, u.length + 1e-9) << "seed " << seed;
+    long_way += u.length > 5.5;
+  }
+  // Without the guide, RRT-Connect goes round the far side for some seeds and shortcuts keep it.
+  EXPECT_GT(long_way, 0);
+}
+
+}  // namespace
+}  // namespace meander::planner

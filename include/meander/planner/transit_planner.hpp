@@ -37,6 +37,13 @@ struct TransitPlannerOptions {
   int max_iterations = 20000;    // planner iterations (budget; deterministic, unlike a time limit)
   double range = 0.5;            // [m] RRT-Connect's extension step
   bool simplify = true;          // shortcut and reduce vertices (OMPL PathSimplifier)
+  // Once RRT-Connect has found a path, the belief grid's shortest path (A* over the same
+  // validity) simplified the same way replaces it when shorter (RRT-Connect still decides
+  // whether there is a way at all). Off: measured with min-warping over 10 seeds (session 17),
+  // paths 9-16 % shorter, 5-27 min less simulated time and 0-3.8 points less repeated coverage,
+  // but 28 of 30 runs docked (apartment_a seed 2 lost its edge pass, 82.7 %; family seed 7 ended
+  // 1.6 m off) against 30 of 30.
+  bool grid_guide = false;
 
   template <class V>
   void Visit(V& v) {
@@ -47,6 +54,7 @@ struct TransitPlannerOptions {
     v("max_iterations", max_iterations, 10, 10000000, "RRT-Connect iteration budget per query (20000)");
     v("range", range, 0.02, 10.0, "RRT-Connect extension step [m] (0.5)");
     v("simplify", simplify, "simplify the path (shortcuts, vertex reduction)");
+    v("grid_guide", grid_guide, "take the belief grid's shortest path, simplified, when shorter than RRT-Connect's (off)");
   }
 };
 
