@@ -670,7 +670,6 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     const auto t0 = std::chrono::steady_clock::now();
     DecisionRecord decision;
     const GainTrust trust(outcomes_, config_.gain_trust);
-    decision.gain_trust = trust.Lowest();
     const AreaVsTransitObjective objective(config_.objective, trust);
     const occupancy::OccupancyGrid2D grid = BeliefGrid();
     const FootprintChecker checker(grid, config_.robot.radius());

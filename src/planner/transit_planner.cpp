@@ -164,16 +164,6 @@ std::vector<Eigen::Vector2d> GridPath(const FootprintChecker& checker, const Eig
   return path;
 }
 
-double Length(const og::PathGeometric& path) {
-  double sum = 0.0;
-  for (size_t i = 1; i < path.getStateCount(); ++i) {
-    const auto* a = path.getState(i - 1)->as<ob::RealVectorStateSpace::StateType>();
-    const auto* b = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
-    sum += std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]);
-  }
-  return sum;
-}
-
 // The nearest point to p (cell centres, ties by index) with the full margin, reachable from p on
 // a straight segment valid with the end margin.
 std::optional<Eigen::Vector2d> NearestFullMargin(const FootprintChecker& checker, const Eigen::Vector2d& p,
@@ -317,7 +307,7 @@ TransitResult TransitPlanner::Plan(const FootprintChecker& checker, const Eigen:
           guided.append(p.get());
         }
         if (o.simplify) simplify(guided);
-        if (Length(guided) < Length(*path)) *path = guided;
+        if (guided.length() < path->length()) *path = guided;
       }
     }
     for (size_t i = 0; i < path->getStateCount(); ++i) {

@@ -400,7 +400,6 @@ struct DecisionRecord {
   int ranked = 0;
   int plans_failed = 0;
   bool chosen = false;
-  double gain_trust = 1.0;          // the lowest factor on a kind's predicted gains (gain_trust.hpp)
 };
 
 class ApartmentCleaner {
