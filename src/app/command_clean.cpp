@@ -299,6 +299,13 @@ void RegisterCleanCommand(CLI::App& app) {
         {"edge_pass_reverse_m", r.edge_pass.reverse_length_m},
         {"edge_pass_reverse_end", r.edge_pass.reverse_end},
         {"edge_pass_reverse_bumps", r.edge_pass.reverse_bumps},
+        {"sweeps",
+         {{"count", r.sweeps.sweeps},
+          {"fruitless", r.sweeps.fruitless},
+          {"planned_m2", r.sweeps.planned_m2},
+          {"cleaned_m2", r.sweeps.cleaned_m2},
+          {"abandoned_m2", r.sweeps.abandoned_m2},
+          {"end", r.sweeps.end}}},
         {"relocalization_searches", RelocalizationJson(r.relocalizations)},
         {"collisions", r.collisions},
         {"planner_decisions", r.decisions.size()},
@@ -360,6 +367,10 @@ void RegisterCleanCommand(CLI::App& app) {
       sum << "; the other way round from the dock: " << Fixed(r.edge_pass.reverse_length_m, 1) << " m, "
           << r.edge_pass.reverse_bumps << " bumps, ended: " << r.edge_pass.reverse_end;
     sum << "\n";
+    sum << "sweeps over the leftovers: " << r.sweeps.sweeps << " (" << r.sweeps.fruitless << " cleaned less than "
+        << Fixed(c.cleaner.sweep.min_gain, 2) << " m^2), planned " << Fixed(r.sweeps.planned_m2, 2) << " m^2, cleaned "
+        << Fixed(r.sweeps.cleaned_m2, 2) << " m^2 by the robot's account, " << Fixed(r.sweeps.abandoned_m2, 2)
+        << " m^2 given up; ended: " << r.sweeps.end << "\n";
     if (!r.relocalizations.empty()) {
       const auto moved = std::count_if(r.relocalizations.begin(), r.relocalizations.end(),
                                        [](const planner::RelocalizationRecord& x) { return x.decision.pose.has_value(); });

@@ -138,6 +138,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.collisions = robot.collisions();
   r.returned_home = cleaner.returned_home();
   r.edge_pass = cleaner.edge_pass();
+  r.sweeps = cleaner.sweeps();
   r.relocalizations = cleaner.relocalization_records();
   r.dock_error_m = robot.true_pose().DistanceTo(config.dock);
   r.final_position_error_m = filter.Estimate().DistanceTo(robot.true_pose());

@@ -405,9 +405,9 @@ void ApartmentCleaner::EdgePass(
           break;
         }
         recent_bumps.clear();
-        const std::vector<Eigen::Vector2d> back = Retrace(config_.cleaner.edge_wedge_retreat);
+        const RetracePath back = Retrace(config_.cleaner.edge_wedge_retreat);
         SetTransit(TransitPurpose::kRetreat);
-        if (back.size() >= 2) Follow(back, std::nullopt, on_cycle, &close_follower_);
+        if (back.points.size() >= 2) FollowRetrace(back, on_cycle, &close_follower_);
         SetMode(CleanerMode::kEdge);
         follower.Bypass(config_.cleaner.edge_bypass_offset, config_.cleaner.edge_bypass_length);
         bumped = robot_.Bumped();
@@ -448,9 +448,9 @@ void ApartmentCleaner::EdgePass(
         : travelled >= config_.cleaner.edge_pass_length     ? "length"
                                                             : "time";
   if (stuck || bumps > config_.cleaner.edge_pass_bumps) {
-    const std::vector<Eigen::Vector2d> back = Retrace(1.0);
+    const RetracePath back = Retrace(1.0);
     SetTransit(TransitPurpose::kRetreat);
-    if (back.size() >= 2) Follow(back, std::nullopt, on_cycle, &close_follower_);
+    if (back.points.size() >= 2) FollowRetrace(back, on_cycle, &close_follower_);
   }
 }
 
@@ -510,23 +510,16 @@ std::vector<Eigen::Vector2d> ApartmentCleaner::TrailBack(double length) const {
   return back;
 }
 
-std::vector<Eigen::Vector2d> ApartmentCleaner::Retrace(double length) const {
-  std::vector<Eigen::Vector2d> back;
-  if (estimated_path_.empty()) return back;
-  // The path's last centimetres are usually a back-off from a bump: retracing them would drive
-  // into the contact again, so the way back starts beyond 0.1 m from here.
-  const Eigen::Vector2d here = estimated_path_.back().position();
-  back.push_back(here);
-  bool left = false;
-  double len = 0.0;
-  for (auto it = estimated_path_.rbegin(); it != estimated_path_.rend() && len < length; ++it) {
-    left = left || (it->position() - here).norm() >= 0.1;
-    if (!left) continue;
-    if ((it->position() - back.back()).norm() < 0.05) continue;
-    len += (it->position() - back.back()).norm();
-    back.push_back(it->position());
-  }
-  return back;
+RetracePath ApartmentCleaner::Retrace(double length) const {
+  return RetraceTrail(estimated_path_, retrace_spans_, length);
+}
+
+bool ApartmentCleaner::FollowRetrace(const RetracePath& back, const std::function<void(const CleanerStatus&)>& on_cycle,
+                                     const PathFollowerOptions* options) {
+  const size_t first = estimated_path_.size();
+  const bool done = Follow(back.points, std::nullopt, on_cycle, options);
+  retrace_spans_.push_back({first, estimated_path_.size(), back.to});
+  return done;
 }
 
 std::optional<Eigen::Vector2d> ApartmentCleaner::ExplorationGoal(const occupancy::OccupancyGrid2D& grid,
@@ -804,10 +797,13 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       const double backup = std::ldexp(1.0, stuck_);
       ++stuck_;
       const bool retrace = stuck_ <= 2;
-      const std::vector<Eigen::Vector2d> back = retrace ? Retrace(backup) : TrailBack(backup);
-      if (back.size() >= 2) {
+      const RetracePath back = retrace ? Retrace(backup) : RetracePath{TrailBack(backup), 0};
+      if (back.points.size() >= 2) {
         SetTransit(TransitPurpose::kBackup);
-        Follow(back, std::nullopt, on_cycle, retrace ? &close_follower_ : nullptr);
+        if (retrace)
+          FollowRetrace(back, on_cycle, &close_follower_);
+        else
+          Follow(back.points, std::nullopt, on_cycle);
         continue;
       }
     }
@@ -946,9 +942,9 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     // trail home cuts loops and may cut a corner there), then the whole trail home.
     if (!config_.cleaner.trail_home) break;
     if (retraced < 3) {
-      const std::vector<Eigen::Vector2d> back = Retrace(0.5 * std::ldexp(1.0, retraced++));
-      if (back.size() >= 2) {
-        Follow(back, std::nullopt, on_cycle, &close_follower_);
+      const RetracePath back = Retrace(0.5 * std::ldexp(1.0, retraced++));
+      if (back.points.size() >= 2) {
+        FollowRetrace(back, on_cycle, &close_follower_);
         --attempt;  // a retrace is not an attempt at the way home
         continue;
       }
@@ -958,6 +954,23 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     there = drive_home(trail);
   }
   return there;
+}
+
+void ApartmentCleaner::AbandonNear(const occupancy::OccupancyGrid2D& grid, const std::vector<Eigen::Vector2d>& centres,
+                                   double radius) {
+  const occupancy::GridGeometry& g = grid.geometry;
+  const double res = g.resolution;
+  const int k = int(std::ceil(radius / res));
+  for (const Eigen::Vector2d& centre : centres) {
+    int cc = 0, cr = 0;
+    g.CellOf(centre.x(), centre.y(), &cc, &cr);
+    for (int r = cr - k; r <= cr + k; ++r)
+      for (int c = cc - k; c <= cc + k; ++c) {
+        if (!g.Contains(c, r) || grid.cells[g.Index(c, r)] != occupancy::CellState::kFree) continue;
+        const Eigen::Vector2d p = g.CellCenter(c, r);
+        if ((p - centre).norm() <= radius && UncleanedQuarters(*fine_cleaned_, p, res) > 0) abandoned_.push_back(p);
+      }
+  }
 }
 
 void ApartmentCleaner::SweepUp(
@@ -983,9 +996,37 @@ void ApartmentCleaner::SweepUp(
       for (const Eigen::Vector2d& t : sp.targets)
         if (UncleanedQuarters(*fine_cleaned_, t, res) > 0) abandoned_.push_back(t);
   };
+  if (!local && config_.cleaner.edge_trail_reach > 0.0 && edge_trail_.size() > 1) {
+    const occupancy::OccupancyGrid2D grid = BeliefGrid();
+    const occupancy::GridGeometry& g = grid.geometry;
+    const std::vector<uint8_t> band = EdgePassBand(grid, 0.1);
+    std::vector<uint8_t> left(g.size(), 0);
+    const double reach = config_.cleaner.edge_trail_reach;
+    const int k = int(std::ceil(reach / g.resolution));
+    for (const Eigen::Vector2d& t : edge_trail_) {
+      int tc = 0, tr = 0;
+      g.CellOf(t.x(), t.y(), &tc, &tr);
+      for (int r = tr - k; r <= tr + k; ++r)
+        for (int c = tc - k; c <= tc + k; ++c) {
+          if (!g.Contains(c, r)) continue;
+          const size_t i = g.Index(c, r);
+          if (left[i] || !band[i] || grid.cells[i] != occupancy::CellState::kFree) continue;
+          const Eigen::Vector2d p = g.CellCenter(c, r);
+          if ((p - t).norm() > reach || UncleanedQuarters(*fine_cleaned_, p, g.resolution) == 0) continue;
+          left[i] = 1;
+          abandoned_.push_back(p);
+        }
+    }
+  }
   const int max_sweeps = local ? config_.cleaner.local_sweeps : config_.cleaner.max_sweeps;
-  for (int sweep = 0; sweep < max_sweeps && fruitless < config_.cleaner.max_fruitless_sweeps && !OutOfTime();
-       ++sweep) {
+  // The record of the final sweeps; the local ones between parts are the parts' business.
+  SweepRecord scratch;
+  SweepRecord& record = local ? scratch : sweeps_;
+  const double cleaned_at_start = fine_cleaned_->CleanedArea();
+  const size_t abandoned_at_start = abandoned_.size();
+  record.end = "max_sweeps";
+  int sweep = 0;
+  for (; sweep < max_sweeps && fruitless < config_.cleaner.max_fruitless_sweeps && !OutOfTime(); ++sweep) {
     if (bumped_) BackOff(on_cycle);
     const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), 0);
     const FootprintChecker checker(grid, config_.robot.radius());
@@ -1000,16 +1041,21 @@ void ApartmentCleaner::SweepUp(
     // family apartment, min-warping, seed 9, an edge pass wedged among chair legs left no sweeps).
     const bool none_near = sp.ok() ? !sp.from_near_station : std::isinf(sp.approach_m);
     if (none_near && unstuck < 3) {
-      const std::vector<Eigen::Vector2d> back = Retrace(0.5 * (unstuck + 1));
+      const RetracePath back = Retrace(0.5 * (unstuck + 1));
       ++unstuck;
-      if (back.size() >= 2) {
+      if (back.points.size() >= 2) {
         SetTransit(TransitPurpose::kRetreat);
-        Follow(back, std::nullopt, on_cycle, &close_follower_);
+        FollowRetrace(back, on_cycle, &close_follower_);
         continue;
       }
     }
-    if (!sp.ok()) break;
+    if (!sp.ok()) {
+      record.end = "nothing_left";
+      break;
+    }
     unstuck = 0;
+    ++record.sweeps;
+    record.planned_m2 += sp.gain_m2;
     const double before = fine_cleaned_->CleanedArea();
     const Eigen::Vector2d start = sp.path.front();
     SetTransit(TransitPurpose::kToSweep);
@@ -1020,9 +1066,9 @@ void ApartmentCleaner::SweepUp(
         // Perhaps only from here (a corner too tight for the transit margin): back out the way
         // it came and plan again before the targets are given up.
         ++no_path;
-        const std::vector<Eigen::Vector2d> back = Retrace(0.25 * std::ldexp(1.0, no_path));
-        if (back.size() >= 2) {
-          Follow(back, std::nullopt, on_cycle, &close_follower_);
+        const RetracePath back = Retrace(0.25 * std::ldexp(1.0, no_path));
+        if (back.points.size() >= 2) {
+          FollowRetrace(back, on_cycle, &close_follower_);
           continue;
         }
       }
@@ -1041,8 +1087,19 @@ void ApartmentCleaner::SweepUp(
       there = Follow(sp.path, heading, on_cycle, &close_follower_, false, config_.cleaner.hug_edges);
     }
     abandon(sp, there || !bumped_);
-    fruitless = fine_cleaned_->CleanedArea() - before < config_.sweep.min_gain ? fruitless + 1 : 0;
+    const bool in_vain = fine_cleaned_->CleanedArea() - before < config_.sweep.min_gain;
+    if (in_vain && config_.cleaner.fruitless_sweep_radius > 0.0) {
+      std::vector<Eigen::Vector2d> centres{start};
+      if (bumped_) centres.push_back(filter_.Estimate().position());
+      AbandonNear(grid, centres, config_.cleaner.fruitless_sweep_radius);
+    }
+    fruitless = in_vain ? fruitless + 1 : 0;
+    record.fruitless += in_vain;
   }
+  if (fruitless >= config_.cleaner.max_fruitless_sweeps) record.end = "fruitless";
+  else if (OutOfTime()) record.end = "time";
+  record.cleaned_m2 += fine_cleaned_->CleanedArea() - cleaned_at_start;
+  record.abandoned_m2 += double(abandoned_.size() - abandoned_at_start) * res * res;
 }
 
 void ApartmentCleaner::HomeToDockView(const std::function<void(const CleanerStatus&)>& on_cycle) {

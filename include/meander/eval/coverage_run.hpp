@@ -69,6 +69,7 @@ struct CleaningRunResult {
   int64_t homing_gated = 0;                 // homing measurements the filter's compass gate kept out
   bool returned_home = false;
   planner::EdgePassRecord edge_pass;        // robot side: how the edge pass went
+  planner::SweepRecord sweeps;              // robot side: how the final sweeps went
   std::vector<planner::RelocalizationRecord> relocalizations;  // robot side: whole-map place searches on the way
   int collisions = 0;
   int turns = 0;                            // turns on the spot (true path, heading change > 45° without moving)

@@ -36,6 +36,7 @@
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/path_follower.hpp"
 #include "meander/planner/relocalization.hpp"
+#include "meander/planner/retrace.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/transit_planner.hpp"
 #include "meander/planner/wall_follower.hpp"
@@ -156,6 +157,17 @@ struct ApartmentCleanerOptions {
   double local_sweep_gain = 0.2;      // [m^2]
   double sweep_lookahead = 0.1;  // [m] pure-pursuit look-ahead on sweep paths (they hug walls)
   double sweep_bump_radius = 0.4;  // [m] a sweep stopped by the bumper leaves its targets this near
+  // A sweep that cleaned less than sweep.min_gain leaves all uncleaned floor this near its start
+  // (and the bump that stopped it): the next sweep goes elsewhere, instead of the next chair leg
+  // of the same clutter (family apartment: the kitchen's chairs took all six fruitless sweeps and
+  // the bedrooms' leftovers were never tried). 0: only the sweep's own targets.
+  double fruitless_sweep_radius = 0.0;  // [m]
+  // The final sweeps leave the floor within 0.1 m of walls (edge band) that lies within
+  // edge_trail_reach of the edge pass's estimated trail: the pass's port swept it, even where
+  // the belief shows a sliver left between the wall and a trail drawn at a drifted estimate
+  // (family apartment, min-warping, seed 1: the six sweeps ran along the walls by the dock,
+  // bumped at once and cleaned 0.02 m^2). 0: off.
+  double edge_trail_reach = 0.0;  // [m]
   // On sweeps, a wall the side beams (±90°, ±60°) see parallel within reach pulls the body to
   // edge_clearance from it, by at most edge_reach off the planned path: the belief's 5 cm cells
   // keep planned paths a few centimetres off walls, the strip along them needs the sensors.
@@ -289,6 +301,8 @@ struct ApartmentCleanerOptions {
     v("hug_recoveries", hug_recoveries, 0, 1000, "bumps against a hugged wall a sweep goes on from, 3 cm further off (0: off; 4 cleaned a little more but led the body under chairs it could not leave)");
     v("edge_reach", edge_reach, 0.0, 0.5, "largest sideways shift off the sweep path toward a wall [m] (0.12)");
     v("sweep_bump_radius", sweep_bump_radius, 0.0, 5.0, "a sweep the bumper stopped leaves its uncleaned targets this near [m] (0.4)");
+    v("edge_trail_reach", edge_trail_reach, 0.0, 2.0, "the final sweeps leave the wall band this near the edge pass's trail [m] (0: off)");
+    v("fruitless_sweep_radius", fruitless_sweep_radius, 0.0, 10.0, "a fruitless sweep leaves all uncleaned floor this near its start and its bump [m] (0: its own targets only)");
     v("sweep_lookahead", sweep_lookahead, 0.02, 2.0, "pure-pursuit look-ahead on sweep paths [m] (0.1)");
     v("calibrate_wheels", calibrate_wheels, "the filter learns the wheels' differential scale error from its corrections (on)");
     v("edge_pass", edge_pass, "after the parts, follow the walls from the dock round the apartment and back (on)");
@@ -393,6 +407,19 @@ struct EdgePassRecord {
   std::string reverse_end = "not run";
 };
 
+// How the final sweeps over the leftovers went (by the robot's own account; SweepUp after the
+// edge pass, not the local sweeps between parts).
+struct SweepRecord {
+  int sweeps = 0;              // sweeps planned and started
+  int fruitless = 0;           // of them, cleaning less than sweep.min_gain
+  double planned_m2 = 0.0;     // [m^2] the plans' gain, by the disk model
+  double cleaned_m2 = 0.0;     // [m^2] what the robot's cleaned map gained over the sweeps
+  double abandoned_m2 = 0.0;   // [m^2] target floor given up (one belief cell per abandoned target)
+  // Why sweeping ended: fruitless (max_fruitless_sweeps in a row), nothing_left (no plan worth
+  // sweep.min_gain), max_sweeps, time, or not run.
+  std::string end = "not run";
+};
+
 struct DecisionRecord {
   double wall_seconds = 0.0;        // generation + ranking + OMPL for this decision
   double ompl_seconds = 0.0;
@@ -433,6 +460,7 @@ class ApartmentCleaner {
   bool returned_home() const { return returned_home_; }
   int transit_bumps() const { return transit_bumps_; }
   const EdgePassRecord& edge_pass() const { return edge_pass_; }
+  const SweepRecord& sweeps() const { return sweeps_; }
   // Whole-map place searches run on the way (RelocalizationOptions), and how many moved the cloud.
   const std::vector<RelocalizationRecord>& relocalization_records() const { return relocalization_records_; }
   const CleanerStatus& status() const { return status_; }
@@ -462,11 +490,17 @@ class ApartmentCleaner {
   double EdgeShift(const RangeScan& scan, double shift, double offset) const;
   // The belief grid with the bumper contacts since index `first` marked occupied.
   occupancy::OccupancyGrid2D WithContacts(occupancy::OccupancyGrid2D grid, size_t first) const;
-  // The last `length` metres of the estimated path, backwards (no loops cut: the way the body
-  // just came, the safe way out of a cage of chair legs).
-  std::vector<Eigen::Vector2d> Retrace(double length) const;
+  // The last `length` metres of the estimated path, backwards, past the stretches earlier
+  // retraces drove (RetraceTrail): the way the body just came.
+  RetracePath Retrace(double length) const;
+  // Follows a Retrace path and notes the stretch driven as a retrace (retrace_spans_).
+  bool FollowRetrace(const RetracePath& back, const std::function<void(const CleanerStatus&)>& on_cycle,
+                     const PathFollowerOptions* options);
   // The estimated path back toward the dock (TrailHome), cut after `length` metres.
   std::vector<Eigen::Vector2d> TrailBack(double length) const;
+  // Gives up (abandoned_) the free cells of grid within radius of any of centres that the
+  // robot's cleaned map has not swept.
+  void AbandonNear(const occupancy::OccupancyGrid2D& grid, const std::vector<Eigen::Vector2d>& centres, double radius);
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const PlanTo& plan_to,
@@ -555,6 +589,8 @@ class ApartmentCleaner {
   double search_spacing_now_;                  // [m] search_spacing, doubled after each fruitless search
   std::vector<RelocalizationRecord> relocalization_records_;
   EdgePassRecord edge_pass_;
+  std::vector<RetraceSpan> retrace_spans_;  // stretches of estimated_path_ driven as retraces
+  SweepRecord sweeps_;  // the final sweeps (both runs of SweepUp after an edge pass add up)
   std::vector<Eigen::Vector2d> edge_trail_;  // the first edge pass's estimated path, every 0.1 m
   bool bumped_ = false;  // the last motion ended at the bumper
   CleanerStatus status_;
