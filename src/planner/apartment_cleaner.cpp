@@ -997,25 +997,11 @@ void ApartmentCleaner::SweepUp(
         if (UncleanedQuarters(*fine_cleaned_, t, res) > 0) abandoned_.push_back(t);
   };
   if (!local && config_.cleaner.edge_trail_reach > 0.0 && edge_trail_.size() > 1) {
+    // The wall band beside the edge pass's trail was swept by the pass (EdgeBandAlongTrail).
     const occupancy::OccupancyGrid2D grid = BeliefGrid();
-    const occupancy::GridGeometry& g = grid.geometry;
-    const std::vector<uint8_t> band = EdgePassBand(grid, 0.1);
-    std::vector<uint8_t> left(g.size(), 0);
-    const double reach = config_.cleaner.edge_trail_reach;
-    const int k = int(std::ceil(reach / g.resolution));
-    for (const Eigen::Vector2d& t : edge_trail_) {
-      int tc = 0, tr = 0;
-      g.CellOf(t.x(), t.y(), &tc, &tr);
-      for (int r = tr - k; r <= tr + k; ++r)
-        for (int c = tc - k; c <= tc + k; ++c) {
-          if (!g.Contains(c, r)) continue;
-          const size_t i = g.Index(c, r);
-          if (left[i] || !band[i] || grid.cells[i] != occupancy::CellState::kFree) continue;
-          const Eigen::Vector2d p = g.CellCenter(c, r);
-          if ((p - t).norm() > reach || UncleanedQuarters(*fine_cleaned_, p, g.resolution) == 0) continue;
-          left[i] = 1;
-          abandoned_.push_back(p);
-        }
+    for (size_t i : EdgeBandAlongTrail(grid, edge_trail_, config_.cleaner.edge_trail_band, config_.cleaner.edge_trail_reach)) {
+      const Eigen::Vector2d p = grid.geometry.CellCenter(i);
+      if (UncleanedQuarters(*fine_cleaned_, p, grid.geometry.resolution) > 0) abandoned_.push_back(p);
     }
   }
   const int max_sweeps = local ? config_.cleaner.local_sweeps : config_.cleaner.max_sweeps;

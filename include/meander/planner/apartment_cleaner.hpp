@@ -166,8 +166,10 @@ struct ApartmentCleanerOptions {
   // edge_trail_reach of the edge pass's estimated trail: the pass's port swept it, even where
   // the belief shows a sliver left between the wall and a trail drawn at a drifted estimate
   // (family apartment, min-warping, seed 1: the six sweeps ran along the walls by the dock,
-  // bumped at once and cleaned 0.02 m^2). 0: off.
-  double edge_trail_reach = 0.0;  // [m]
+  // bumped at once and cleaned 0.02 m^2). 0: off. Min-warping, 10 seeds: family 88.7 -> 89.0 %
+  // (no seed lower), studio and apartment_a unchanged, all docked.
+  double edge_trail_reach = 0.35;  // [m]
+  double edge_trail_band = 0.1;   // [m] the wall band: cells this near a cell seen occupied
   // On sweeps, a wall the side beams (±90°, ±60°) see parallel within reach pulls the body to
   // edge_clearance from it, by at most edge_reach off the planned path: the belief's 5 cm cells
   // keep planned paths a few centimetres off walls, the strip along them needs the sensors.
@@ -301,7 +303,8 @@ struct ApartmentCleanerOptions {
     v("hug_recoveries", hug_recoveries, 0, 1000, "bumps against a hugged wall a sweep goes on from, 3 cm further off (0: off; 4 cleaned a little more but led the body under chairs it could not leave)");
     v("edge_reach", edge_reach, 0.0, 0.5, "largest sideways shift off the sweep path toward a wall [m] (0.12)");
     v("sweep_bump_radius", sweep_bump_radius, 0.0, 5.0, "a sweep the bumper stopped leaves its uncleaned targets this near [m] (0.4)");
-    v("edge_trail_reach", edge_trail_reach, 0.0, 2.0, "the final sweeps leave the wall band this near the edge pass's trail [m] (0: off)");
+    v("edge_trail_reach", edge_trail_reach, 0.0, 2.0, "the final sweeps leave the wall band this near the edge pass's trail [m] (0.35; 0: off)");
+    v("edge_trail_band", edge_trail_band, 0.0, 1.0, "the wall band edge_trail_reach leaves: floor this near a cell seen occupied [m] (0.1)");
     v("fruitless_sweep_radius", fruitless_sweep_radius, 0.0, 10.0, "a fruitless sweep leaves all uncleaned floor this near its start and its bump [m] (0: its own targets only)");
     v("sweep_lookahead", sweep_lookahead, 0.02, 2.0, "pure-pursuit look-ahead on sweep paths [m] (0.1)");
     v("calibrate_wheels", calibrate_wheels, "the filter learns the wheels' differential scale error from its corrections (on)");
