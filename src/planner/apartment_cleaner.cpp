@@ -956,30 +956,13 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
   return there;
 }
 
-void ApartmentCleaner::AbandonNear(const occupancy::OccupancyGrid2D& grid, const std::vector<Eigen::Vector2d>& centres,
-                                   double radius) {
-  const occupancy::GridGeometry& g = grid.geometry;
-  const double res = g.resolution;
-  const int k = int(std::ceil(radius / res));
-  for (const Eigen::Vector2d& centre : centres) {
-    int cc = 0, cr = 0;
-    g.CellOf(centre.x(), centre.y(), &cc, &cr);
-    for (int r = cr - k; r <= cr + k; ++r)
-      for (int c = cc - k; c <= cc + k; ++c) {
-        if (!g.Contains(c, r) || grid.cells[g.Index(c, r)] != occupancy::CellState::kFree) continue;
-        const Eigen::Vector2d p = g.CellCenter(c, r);
-        if ((p - centre).norm() <= radius && UncleanedQuarters(*fine_cleaned_, p, res) > 0) abandoned_.push_back(p);
-      }
-  }
-}
-
 void ApartmentCleaner::SweepUp(
     const PlanTo& plan_to,
     const std::function<void(const CleanerStatus&)>& on_cycle, bool local) {
   // No part fits any more: what is left lies along walls and furniture, in corners and passages
   // narrower than a lane. Sweep paths over it (PlanLeftoverSweep on the robot's own maps, bumper
   // contacts as obstacles), each reached by an OMPL transit when it starts beyond a short drive.
-  int unstuck = 0, fruitless = 0, no_path = 0;
+  int unstuck = 0, fruitless = 0, no_path = 0, escapes = 0;
   // Targets a sweep should have cleaned and did not are left: all of them when it ran to its end
   // (or could not be planned), those near the bump when the bumper stopped it, and all of them
   // when none lies near the bump (every try takes some targets: the loop ends).
@@ -1044,6 +1027,7 @@ void ApartmentCleaner::SweepUp(
     record.planned_m2 += sp.gain_m2;
     const double before = fine_cleaned_->CleanedArea();
     const Eigen::Vector2d start = sp.path.front();
+    const double way_before = way_travelled_;
     SetTransit(TransitPurpose::kToSweep);
     bool there = true;
     if (sp.approach_m > config_.sweep.max_approach) {
@@ -1072,13 +1056,19 @@ void ApartmentCleaner::SweepUp(
           sp.path.size() == 1 ? std::optional<double>(WrapAngle(filter_.Estimate().theta + kPi)) : std::nullopt;
       there = Follow(sp.path, heading, on_cycle, &close_follower_, false, config_.cleaner.hug_edges);
     }
+    // The body bumped before it got anywhere: it is wedged (among chair legs the beams miss),
+    // which says nothing of the sweep's targets. Find a way out and plan again, the targets kept
+    // (family apartment, min-warping, seed 3: four sweeps given up within a second from one spot,
+    // and sweeping ended there). At most wedged_sweep_escapes times in a row.
+    if (!there && bumped_ && way_travelled_ - way_before < config_.cleaner.escape_distance &&
+        escapes < config_.cleaner.wedged_sweep_escapes) {
+      ++escapes;
+      Escape(on_cycle);
+      continue;
+    }
+    escapes = 0;
     abandon(sp, there || !bumped_);
     const bool in_vain = fine_cleaned_->CleanedArea() - before < config_.sweep.min_gain;
-    if (in_vain && config_.cleaner.fruitless_sweep_radius > 0.0) {
-      std::vector<Eigen::Vector2d> centres{start};
-      if (bumped_) centres.push_back(filter_.Estimate().position());
-      AbandonNear(grid, centres, config_.cleaner.fruitless_sweep_radius);
-    }
     fruitless = in_vain ? fruitless + 1 : 0;
     record.fruitless += in_vain;
   }

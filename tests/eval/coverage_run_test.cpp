@@ -97,6 +97,14 @@ TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
   EXPECT_EQ(r.by_motion[3].motion, "edge_pass");
   EXPECT_NEAR(r.by_motion[3].length_m, r.edge_pass.length_m, 0.05 * r.edge_pass.length_m);
   EXPECT_GT(r.transit_by_purpose_m.count("to_part"), 0u);  // the second room is a transit away
+
+  // The sweeps ran after the edge pass, and their record adds up.
+  EXPECT_TRUE(r.sweeps.end == "fruitless" || r.sweeps.end == "nothing_left" || r.sweeps.end == "max_sweeps" ||
+              r.sweeps.end == "time")
+      << r.sweeps.end;
+  EXPECT_LE(r.sweeps.fruitless, r.sweeps.sweeps);
+  EXPECT_GE(r.sweeps.cleaned_m2, 0.0);
+  EXPECT_GE(r.sweeps.abandoned_m2, 0.0);
 }
 
 // A peg under the range beams (3 cm high: the beams at 5 cm pass over it, the body does not),
