@@ -52,4 +52,11 @@ for p in plans:
             line += (f", heading > 0.3 rad off {100 * sum(lost) / len(loc):.1f} %"
                      f" [{' '.join('%.0f' % (100 * x) for x in lost)}]")
         print(line)
+    sw = [m['sweeps'] for m in ms if 'sweeps' in m]
+    if sw:  # the final sweeps (metrics.json from session 18 on)
+        ends = {}
+        for x in sw: ends[x['end']] = ends.get(x['end'], 0) + 1
+        print(f"{'':18s} sweeps: {sum(x['count'] for x in sw) / len(sw):.0f} a run, planned {sum(x['planned_m2'] for x in sw) / len(sw):.2f} m^2,"
+              f" cleaned {sum(x['cleaned_m2'] for x in sw) / len(sw):.2f} m^2 by the robot's account; ended "
+              + ", ".join(f"{k} {v}" for k, v in sorted(ends.items())))
 PY

@@ -962,7 +962,7 @@ void ApartmentCleaner::SweepUp(
   // No part fits any more: what is left lies along walls and furniture, in corners and passages
   // narrower than a lane. Sweep paths over it (PlanLeftoverSweep on the robot's own maps, bumper
   // contacts as obstacles), each reached by an OMPL transit when it starts beyond a short drive.
-  int unstuck = 0, fruitless = 0, no_path = 0, escapes = 0;
+  int unstuck = 0, fruitless = 0, no_path = 0;
   // Targets a sweep should have cleaned and did not are left: all of them when it ran to its end
   // (or could not be planned), those near the bump when the bumper stopped it, and all of them
   // when none lies near the bump (every try takes some targets: the loop ends).
@@ -1027,7 +1027,6 @@ void ApartmentCleaner::SweepUp(
     record.planned_m2 += sp.gain_m2;
     const double before = fine_cleaned_->CleanedArea();
     const Eigen::Vector2d start = sp.path.front();
-    const double way_before = way_travelled_;
     SetTransit(TransitPurpose::kToSweep);
     bool there = true;
     if (sp.approach_m > config_.sweep.max_approach) {
@@ -1056,17 +1055,6 @@ void ApartmentCleaner::SweepUp(
           sp.path.size() == 1 ? std::optional<double>(WrapAngle(filter_.Estimate().theta + kPi)) : std::nullopt;
       there = Follow(sp.path, heading, on_cycle, &close_follower_, false, config_.cleaner.hug_edges);
     }
-    // The body bumped before it got anywhere: it is wedged (among chair legs the beams miss),
-    // which says nothing of the sweep's targets. Find a way out and plan again, the targets kept
-    // (family apartment, min-warping, seed 3: four sweeps given up within a second from one spot,
-    // and sweeping ended there). At most wedged_sweep_escapes times in a row.
-    if (!there && bumped_ && way_travelled_ - way_before < config_.cleaner.escape_distance &&
-        escapes < config_.cleaner.wedged_sweep_escapes) {
-      ++escapes;
-      Escape(on_cycle);
-      continue;
-    }
-    escapes = 0;
     abandon(sp, there || !bumped_);
     const bool in_vain = fine_cleaned_->CleanedArea() - before < config_.sweep.min_gain;
     fruitless = in_vain ? fruitless + 1 : 0;

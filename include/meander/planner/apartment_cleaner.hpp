@@ -157,9 +157,6 @@ struct ApartmentCleanerOptions {
   double local_sweep_gain = 0.2;      // [m^2]
   double sweep_lookahead = 0.1;  // [m] pure-pursuit look-ahead on sweep paths (they hug walls)
   double sweep_bump_radius = 0.4;  // [m] a sweep stopped by the bumper leaves its targets this near
-  // A sweep whose way there or path bumped within escape_distance of its start: Escape() and plan
-  // again, the targets kept, this many times in a row at most (0: such a sweep is fruitless).
-  int wedged_sweep_escapes = 0;
   // The final sweeps leave the floor within 0.1 m of walls (edge band) that lies within
   // edge_trail_reach of the edge pass's estimated trail: the pass's port swept it, even where
   // the belief shows a sliver left between the wall and a trail drawn at a drifted estimate
@@ -303,7 +300,6 @@ struct ApartmentCleanerOptions {
     v("sweep_bump_radius", sweep_bump_radius, 0.0, 5.0, "a sweep the bumper stopped leaves its uncleaned targets this near [m] (0.4)");
     v("edge_trail_reach", edge_trail_reach, 0.0, 2.0, "the final sweeps leave the wall band this near the edge pass's trail [m] (0.35; 0: off)");
     v("edge_trail_band", edge_trail_band, 0.0, 1.0, "the wall band edge_trail_reach leaves: floor this near a cell seen occupied [m] (0.1)");
-    v("wedged_sweep_escapes", wedged_sweep_escapes, 0, 100, "a sweep that bumps at once escapes and plans again, the targets kept, this many times in a row (0: off)");
     v("sweep_lookahead", sweep_lookahead, 0.02, 2.0, "pure-pursuit look-ahead on sweep paths [m] (0.1)");
     v("calibrate_wheels", calibrate_wheels, "the filter learns the wheels' differential scale error from its corrections (on)");
     v("edge_pass", edge_pass, "after the parts, follow the walls from the dock round the apartment and back (on)");
