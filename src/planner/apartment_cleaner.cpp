@@ -994,8 +994,8 @@ void ApartmentCleaner::SweepUp(
   const double cleaned_at_start = fine_cleaned_->CleanedArea();
   const size_t abandoned_at_start = abandoned_.size();
   record.end = "max_sweeps";
-  int sweep = 0;
-  for (; sweep < max_sweeps && fruitless < config_.cleaner.max_fruitless_sweeps && !OutOfTime(); ++sweep) {
+  for (int sweep = 0; sweep < max_sweeps && fruitless < config_.cleaner.max_fruitless_sweeps && !OutOfTime();
+       ++sweep) {
     if (bumped_) BackOff(on_cycle);
     const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), 0);
     const FootprintChecker checker(grid, config_.robot.radius());
