@@ -299,6 +299,12 @@ void RegisterCleanCommand(CLI::App& app) {
         {"edge_pass_reverse_m", r.edge_pass.reverse_length_m},
         {"edge_pass_reverse_end", r.edge_pass.reverse_end},
         {"edge_pass_reverse_bumps", r.edge_pass.reverse_bumps},
+        {"parts_after_edge_pass", r.edge_pass.parts_after},
+        {"island_passes", r.edge_pass.islands},
+        {"island_passes_closed", r.edge_pass.island_closed},
+        {"island_passes_m", r.edge_pass.island_length_m},
+        {"island_passes_bumps", r.edge_pass.island_bumps},
+        {"parts_after_edge_pass_m2", r.edge_pass.parts_after_gain_m2},
         {"sweeps",
          {{"count", r.sweeps.sweeps},
           {"fruitless", r.sweeps.fruitless},
@@ -366,6 +372,12 @@ void RegisterCleanCommand(CLI::App& app) {
     if (r.edge_pass.reverse_end != "not run")
       sum << "; the other way round from the dock: " << Fixed(r.edge_pass.reverse_length_m, 1) << " m, "
           << r.edge_pass.reverse_bumps << " bumps, ended: " << r.edge_pass.reverse_end;
+    if (r.edge_pass.islands >= 0)
+      sum << "; round " << r.edge_pass.islands << " islands it never went round (" << r.edge_pass.island_closed
+          << " loops closed), " << Fixed(r.edge_pass.island_length_m, 1) << " m, " << r.edge_pass.island_bumps << " bumps";
+    if (r.edge_pass.parts_after >= 0)
+      sum << "; then " << r.edge_pass.parts_after << " parts on the floor it scanned, "
+          << Fixed(r.edge_pass.parts_after_gain_m2, 2) << " m^2 by the robot's account";
     sum << "\n";
     sum << "sweeps over the leftovers: " << r.sweeps.sweeps << " (" << r.sweeps.fruitless << " cleaned less than "
         << Fixed(c.cleaner.sweep.min_gain, 2) << " m^2), planned " << Fixed(r.sweeps.planned_m2, 2) << " m^2, cleaned "

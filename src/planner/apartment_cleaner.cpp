@@ -1,4 +1,5 @@
 #include "meander/planner/apartment_cleaner.hpp"
+#include "meander/planner/wall_islands.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -368,26 +369,40 @@ void ApartmentCleaner::EdgePass(
     return;
   }
   const WallSide side = left <= right ? WallSide::kLeft : WallSide::kRight;
-  WallFollower follower(config_.wall_follower, config_.robot.radius(), config_.robot.half_axle, robot_.CycleTime(), side);
 
   SetMode(CleanerMode::kEdge);
   const Eigen::Vector2d start = filter_.Estimate().position();
-  double travelled = 0.0, since_scan = 0.0, since_correction = 0.0;
-  bool departed = false, bumped = false;
-  double closed_at = -1.0;  // [m] travelled when the loop closed
-  int bumps = 0;
-  bool stuck = false, lost = false, met_trail = false;
-  compass_disagreement_ = 0.0;
-  int& wedges = reverse ? edge_pass_.reverse_wedges : edge_pass_.wedges;
-  wedges = 0;
   if (!reverse) edge_trail_.assign(1, start);
   // The first pass's trail where the way back meets it: not near the dock, where both begin.
   std::vector<Eigen::Vector2d> meet;
   if (reverse)
     for (const Eigen::Vector2d& p : edge_trail_)
       if ((p - start).norm() > config_.cleaner.edge_loop_departure) meet.push_back(p);
+  std::vector<Eigen::Vector2d> reverse_trail(1, start);
+  const WallLoopResult loop = FollowWallLoop(side, config_.cleaner.edge_loop_departure,
+                                             config_.cleaner.edge_pass_length, meet,
+                                             reverse ? &reverse_trail : &edge_trail_, on_cycle);
+  const std::vector<Eigen::Vector2d>& trail = reverse ? reverse_trail : edge_trail_;
+  wall_trails_.insert(wall_trails_.end(), trail.begin(), trail.end());
+  (reverse ? edge_pass_.reverse_length_m : edge_pass_.length_m) = loop.travelled;
+  (reverse ? edge_pass_.reverse_bumps : edge_pass_.bumps) = loop.bumps;
+  (reverse ? edge_pass_.reverse_wedges : edge_pass_.wedges) = loop.wedges;
+  end = loop.end;
+}
+
+ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
+    WallSide side, double departure, double max_length, const std::vector<Eigen::Vector2d>& meet,
+    std::vector<Eigen::Vector2d>* trail, const std::function<void(const CleanerStatus&)>& on_cycle) {
+  WallFollower follower(config_.wall_follower, config_.robot.radius(), config_.robot.half_axle, robot_.CycleTime(), side);
+  const Eigen::Vector2d start = filter_.Estimate().position();
+  double travelled = 0.0, since_scan = 0.0, since_correction = 0.0;
+  bool departed = false, bumped = false;
+  double closed_at = -1.0;  // [m] travelled when the loop closed
+  int bumps = 0, wedges = 0;
+  bool stuck = false, lost = false, met_trail = false;
+  compass_disagreement_ = 0.0;
   std::deque<double> recent_bumps;  // travelled [m] at each bump
-  while (!OutOfTime() && travelled < config_.cleaner.edge_pass_length && bumps <= config_.cleaner.edge_pass_bumps) {
+  while (!OutOfTime() && travelled < max_length && bumps <= config_.cleaner.edge_pass_bumps) {
     const WheelOdometry odo = robot_.Step(follower.Step(robot_.ReadRanges(), bumped));
     filter_.Predict(odo, filter_.options().k_odo);
     bumped = robot_.Bumped();
@@ -419,13 +434,13 @@ void ApartmentCleaner::EdgePass(
     UpdateOnTheWay(moved, &since_scan, &since_correction);
     Cycle(on_cycle);
     const double from_start = (filter_.Estimate().position() - start).norm();
-    departed = departed || from_start > config_.cleaner.edge_loop_departure;
+    departed = departed || from_start > departure;
     // Round the loop: back near the start, then on past it by edge_loop_overlap (the stretch
     // just before the start, a corner usually, is cleaned too).
     if (departed && from_start < config_.cleaner.edge_loop_radius && closed_at < 0.0) closed_at = travelled;
     if (closed_at >= 0.0 && travelled > closed_at + config_.cleaner.edge_loop_overlap) break;
     const Eigen::Vector2d here = filter_.Estimate().position();
-    if (!reverse && (here - edge_trail_.back()).norm() >= 0.1) edge_trail_.push_back(here);
+    if (trail && (trail->empty() || (here - trail->back()).norm() >= 0.1)) trail->push_back(here);
     if (departed && std::any_of(meet.begin(), meet.end(), [&](const Eigen::Vector2d& p) {
           return (p - here).norm() < config_.cleaner.edge_loop_radius;
         })) {
@@ -438,19 +453,78 @@ void ApartmentCleaner::EdgePass(
     }
   }
   bumped_ = bumped;
-  (reverse ? edge_pass_.reverse_length_m : edge_pass_.length_m) = travelled;
-  (reverse ? edge_pass_.reverse_bumps : edge_pass_.bumps) = bumps;
-  end = closed_at >= 0.0                                    ? "loop_closed"
-        : met_trail                                         ? "met_trail"
-        : lost                                              ? "lost"
-        : stuck                                             ? "wedged"
-        : bumps > config_.cleaner.edge_pass_bumps           ? "bumps"
-        : travelled >= config_.cleaner.edge_pass_length     ? "length"
+  WallLoopResult r;
+  r.travelled = travelled;
+  r.bumps = bumps;
+  r.wedges = wedges;
+  r.end = closed_at >= 0.0                                  ? "loop_closed"
+          : met_trail                                       ? "met_trail"
+          : lost                                            ? "lost"
+          : stuck                                           ? "wedged"
+          : bumps > config_.cleaner.edge_pass_bumps         ? "bumps"
+          : travelled >= max_length                         ? "length"
                                                             : "time";
   if (stuck || bumps > config_.cleaner.edge_pass_bumps) {
     const RetracePath back = Retrace(1.0);
     SetTransit(TransitPurpose::kRetreat);
     if (back.points.size() >= 2) FollowRetrace(back, on_cycle, &close_follower_);
+  }
+  return r;
+}
+
+void ApartmentCleaner::IslandPasses(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {
+  WallIslandOptions io;
+  io.min_rim = config_.cleaner.island_min_rim;
+  std::vector<Eigen::Vector2d> tried;  // centroids of the islands tried (each once)
+  edge_pass_.islands = 0;
+  for (int k = 0; k < config_.cleaner.island_passes && !OutOfTime(); ++k) {
+    if (bumped_) BackOff(on_cycle);
+    const occupancy::OccupancyGrid2D grid = BeliefGrid();
+    const FootprintChecker checker(grid, config_.robot.radius());
+    const Pose2 est = filter_.Estimate();
+    const TransitCostMap costs(checker, est.position(), config_.transit.margin, config_.transit.end_search_radius);
+    // The cheapest approach, over every island not tried yet, where the body fits.
+    const WallIsland* best_island = nullptr;
+    Pose2 best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    const std::vector<WallIsland> islands = UnfollowedWallIslands(grid, wall_trails_, io);
+    for (const WallIsland& island : islands) {
+      if (std::any_of(tried.begin(), tried.end(),
+                      [&](const Eigen::Vector2d& c) { return (c - island.centroid).norm() < 0.5; }))
+        continue;
+      for (const Pose2& a : island.approaches) {
+        // Out from the rim (the heading turned clockwise) until the body fits: the belief's rim
+        // is ragged by a cell or two.
+        const Eigen::Vector2d out(std::sin(a.theta), -std::cos(a.theta));
+        for (double d = 0.0; d <= 0.15 + 1e-9; d += 0.03) {
+          const Eigen::Vector2d q = a.position() + d * out;
+          if (!checker.IsValid(q, 0.0)) continue;
+          const double cost = costs.CostTo(q);
+          if (cost < best_cost) {
+            best_cost = cost;
+            best = Pose2(q.x(), q.y(), a.theta);
+            best_island = &island;
+          }
+          break;
+        }
+      }
+    }
+    if (!best_island) break;
+    tried.push_back(best_island->centroid);
+    SetTransit(TransitPurpose::kToEdgePass);
+    const TransitResult path = plan_to(checker, est.position(), best.position());
+    if (!path.ok() || !Follow(path.path, best.theta, on_cycle)) continue;
+    // Round the island, its rim on the left; a loop of its rim's length and a little more.
+    SetMode(CleanerMode::kEdge);
+    std::vector<Eigen::Vector2d> trail(1, filter_.Estimate().position());
+    const WallLoopResult loop =
+        FollowWallLoop(WallSide::kLeft, std::min(config_.cleaner.edge_loop_departure, 0.3 * best_island->rim_m),
+                       std::min(config_.cleaner.edge_pass_length, 2.0 * best_island->rim_m + 2.0), {}, &trail, on_cycle);
+    wall_trails_.insert(wall_trails_.end(), trail.begin(), trail.end());
+    ++edge_pass_.islands;
+    edge_pass_.island_length_m += loop.travelled;
+    edge_pass_.island_bumps += loop.bumps;
+    edge_pass_.island_closed += loop.end == "loop_closed";
   }
 }
 
@@ -656,8 +730,49 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     if (!p.ok()) p = tight_transit.Plan(c, from, to, uint32_t(rng_.NextU64()));
     return p;
   };
+  CleanParts(transit, tight_transit, plan_to, on_cycle);
+
+  if (config_.cleaner.edge_pass) EdgePass(plan_to, on_cycle);
+  if (config_.cleaner.edge_pass && config_.cleaner.edge_reverse &&
+      (edge_pass_.end == "wedged" || edge_pass_.end == "bumps") && !OutOfTime())
+    EdgePass(plan_to, on_cycle, true);
+  if (config_.cleaner.edge_pass && config_.cleaner.island_passes > 0 && !OutOfTime()) IslandPasses(plan_to, on_cycle);
+  if (config_.cleaner.edge_pass && config_.cleaner.parts_after_edge_pass && !OutOfTime()) {
+    // The edge pass has scanned the floor along every wall it followed, rooms and corners the
+    // parts never reached among them: parts again on what the belief knows now (measured:
+    // family apartment, min-warping, 10 seeds: coverage +0.0 ... +0.6 points, none lower). The
+    // exploration budget starts afresh; starts dropped for good stay dropped.
+    explored_.clear();
+    explorations_ = 0;
+    stuck_ = 0;
+    fresh_starts_ = 0;
+    const size_t parts_before = parts_.size();
+    CleanParts(transit, tight_transit, plan_to, on_cycle);
+    edge_pass_.parts_after = int(parts_.size() - parts_before);
+    for (size_t i = parts_before; i < parts_.size(); ++i) edge_pass_.parts_after_gain_m2 += parts_[i].belief_gain_m2;
+  }
+  if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
+  if (config_.cleaner.edge_pass && edge_pass_.end == "no_way_to_dock" && !OutOfTime()) {
+    // The sweeps have taken the body elsewhere (a way to the dock that bumped into the same
+    // chair twenty times may open from there): the pass again, and the sweeps after it.
+    EdgePass(plan_to, on_cycle);
+    if (config_.cleaner.sweeps && edge_pass_.end != "no_way_to_dock") SweepUp(plan_to, on_cycle);
+  }
+
+  // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
+  SetMode(CleanerMode::kReturn);
+  // The way home may take longer than what is left of max_sim_time.
+  time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
+  returned_home_ = DriveToDock(plan_to, on_cycle);
+  if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
+  SetMode(CleanerMode::kDone);
+  Cycle(on_cycle);
+}
+
+void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit,
+                                  const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {
   const PartCandidateGenerator generator(config_.candidates);
-  int next_id = 1;
+  int& next_id = next_part_id_;
   while (next_id < config_.cleaner.max_parts && !OutOfTime()) {
     if (bumped_) BackOff(on_cycle);
     const auto t0 = std::chrono::steady_clock::now();
@@ -890,27 +1005,6 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     // The strips this part left along walls and furniture, while the estimate is fresh.
     if (config_.cleaner.local_sweeps > 0) SweepUp(plan_to, on_cycle, true);
   }
-
-  if (config_.cleaner.edge_pass) EdgePass(plan_to, on_cycle);
-  if (config_.cleaner.edge_pass && config_.cleaner.edge_reverse &&
-      (edge_pass_.end == "wedged" || edge_pass_.end == "bumps") && !OutOfTime())
-    EdgePass(plan_to, on_cycle, true);
-  if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
-  if (config_.cleaner.edge_pass && edge_pass_.end == "no_way_to_dock" && !OutOfTime()) {
-    // The sweeps have taken the body elsewhere (a way to the dock that bumped into the same
-    // chair twenty times may open from there): the pass again, and the sweeps after it.
-    EdgePass(plan_to, on_cycle);
-    if (config_.cleaner.sweeps && edge_pass_.end != "no_way_to_dock") SweepUp(plan_to, on_cycle);
-  }
-
-  // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
-  SetMode(CleanerMode::kReturn);
-  // The way home may take longer than what is left of max_sim_time.
-  time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
-  returned_home_ = DriveToDock(plan_to, on_cycle);
-  if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
-  SetMode(CleanerMode::kDone);
-  Cycle(on_cycle);
 }
 
 bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {

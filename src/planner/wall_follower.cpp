@@ -119,7 +119,13 @@ control::WheelCommand WallFollower::Step(const RangeScan& scan, bool bumped) {
     detour_ = o_.bump_detour;
   }
   const double front = FrontClearance(scan);
-  const double target = radius_ + o_.clearance + offset_ + (front < o_.corner_zone ? o_.corner_margin : 0.0);
+  // The corner zone counts only what stands in the body's path, not within FrontClearance's 1 cm
+  // beyond its rim: the followed wall itself, seen by the 30° beam whenever the rim came within
+  // that centimetre, put the body in the zone (corner_margin further off) and out again, and it
+  // held 1.5-1.7 cm off the wall instead of clearance (WallFollower.HoldsTheBody... test; with the
+  // 5 mm, 1.1-1.3 cm), missing the first 2 cm of cleanable floor along walls.
+  const double zone_front = control::FrontClearance(scan, radius_, -0.005);
+  const double target = radius_ + o_.clearance + offset_ + (zone_front < o_.corner_zone ? o_.corner_margin : 0.0);
   // Round an outer corner at the plain wall distance: the corner margin is for the turn on the
   // spot in an inner corner, and a wider arc swings the body toward whatever stands beyond the
   // corner (a bed 0.36 m from a wardrobe's end: 2.5 cm to spare at 0.17 m, 5 mm at 0.19 m).

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "meander/core/angles.hpp"
@@ -145,6 +147,89 @@ TEST(RunCleaning, AnEdgePassEndedAtAPegIsCompletedTheOtherWayRoundFromTheDock) {
   EXPECT_NE(with.edge_pass.reverse_end, "not run");
   EXPECT_GT(with.edge_pass.reverse_length_m, 5.0);
   EXPECT_GT(east_band(with), east_band(without) + 0.2);
+  EXPECT_TRUE(with.returned_home);
+}
+
+// A room the parts never entered (here: behind a 0.45 m door, with neither doorway candidates
+// nor explorations): the edge pass goes round both rooms and scans the right one along
+// its walls. With parts_after_edge_pass the planner runs parts again on what the belief knows
+// then, and the right room's floor beyond the pass's band is cleaned; without it, what the sweeps get.
+TEST(RunCleaning, PartsAfterTheEdgePassCleanARoomOnlyThePassEntered) {
+  world::FloorPlan plan = world::MakeRectangleRoom(6.1, 2.5, 2.5, 0.02);
+  world::SetCellsInRect(plan, {3.0, 0.0}, {3.1, 2.5}, world::CellClass::kOccupied);
+  world::SetCellsInRect(plan, {3.0, 1.0}, {3.1, 1.45}, world::CellClass::kFree);  // a 0.45 m door
+  world::RebuildSpans(plan);
+  auto run = [&plan](bool parts_after) {
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+    c.cleaner.candidates.doorway_candidates = false;
+    c.cleaner.cleaner.max_explorations = 0;
+    c.cleaner.cleaner.parts_after_edge_pass = parts_after;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  };
+  const CleaningRunResult with = run(true), without = run(false);
+  // The right room's cleanable floor more than 0.4 m from its walls (the pass's band is 0.3 m).
+  auto right_interior = [](const CleaningRunResult& r) {
+    size_t n = 0, cleaned = 0;
+    const auto& g = r.floor.geometry;
+    for (size_t i = 0; i < g.size(); ++i) {
+      if (!r.floor.cleanable[i] || r.floor.obstacle_distance[i] < 0.4 || g.CellCenter(i).x() < 3.2) continue;
+      ++n;
+      cleaned += r.true_cleaned->passes()[i] > 0;
+    }
+    return n ? double(cleaned) / double(n) : 0.0;
+  };
+  std::printf("right room interior cleaned %.2f (without: %.2f); parts %zu (%zu), after the pass %d (%d), %.2f m^2; coverage %.3f (%.3f)\n",
+              right_interior(with), right_interior(without), with.parts.size(), without.parts.size(),
+              with.edge_pass.parts_after, without.edge_pass.parts_after, with.edge_pass.parts_after_gain_m2,
+              with.truth.coverage, without.truth.coverage);
+  // Measured: the interior 1.00 cleaned against 0.59 (the sweeps' share), 12 parts of 4.0 m^2
+  // after the pass, coverage 98.6 % against 86.4 %.
+  EXPECT_EQ(without.edge_pass.parts_after, -1);
+  EXPECT_GE(with.edge_pass.parts_after, 1);
+  EXPECT_GT(with.edge_pass.parts_after_gain_m2, 1.0);
+  EXPECT_GT(right_interior(with), right_interior(without) + 0.3);
+  EXPECT_GT(with.truth.coverage, without.truth.coverage);
+  EXPECT_TRUE(with.returned_home);
+}
+
+// A block in the middle of a room (a bed, a sofa): the edge pass from the dock follows the room's
+// walls and never comes near it. With island_passes the cleaner goes round it as well, its rim
+// on the left, and cleans the band along it that the lanes' ends leave.
+TEST(RunCleaning, AnIslandPassGoesRoundABlockTheEdgePassNeverSaw) {
+  world::FloorPlan plan = world::MakeRectangleRoom(4.0, 3.0, 2.5, 0.02);
+  world::AddBox(plan, "block", {1.5, 1.2}, {2.7, 1.8}, 0.8);
+  auto run = [&plan](int islands) {
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+    c.cleaner.cleaner.island_passes = islands;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  };
+  const CleaningRunResult with = run(4), without = run(0);
+  // The cleanable band within 0.1 m of the block.
+  auto block_band = [](const CleaningRunResult& r) {
+    size_t band = 0, cleaned = 0;
+    const auto& g = r.floor.geometry;
+    for (size_t i = 0; i < g.size(); ++i) {
+      const Eigen::Vector2d p = g.CellCenter(i);
+      const double dx = std::max({1.5 - p.x(), 0.0, p.x() - 2.7}), dy = std::max({1.2 - p.y(), 0.0, p.y() - 1.8});
+      if (!r.floor.cleanable[i] || std::hypot(dx, dy) > kEdgeBand) continue;
+      ++band;
+      cleaned += r.true_cleaned->passes()[i] > 0;
+    }
+    return band ? double(cleaned) / double(band) : 0.0;
+  };
+  std::printf("islands %d (closed %d), %.1f m, %d bumps; block band %.2f (without: %.2f); coverage %.3f (%.3f)\n",
+              with.edge_pass.islands, with.edge_pass.island_closed, with.edge_pass.island_length_m,
+              with.edge_pass.island_bumps, block_band(with), block_band(without), with.truth.coverage,
+              without.truth.coverage);
+  // Measured: one loop of 5.6 m, 2 bumps; the band 0.85 cleaned against 0.70 (its first 3.5 cm
+  // 0.77 against 0.52), coverage 98.9 against 98.3 %.
+  EXPECT_EQ(without.edge_pass.islands, -1);
+  EXPECT_EQ(with.edge_pass.islands, 1);  // the block once; the walls were followed
+  EXPECT_EQ(with.edge_pass.island_closed, 1);
+  EXPECT_GT(with.edge_pass.island_length_m, 3.6);  // round the block's 3.6 m rim at 0.17 m off
+  EXPECT_LT(with.edge_pass.island_length_m, 10.0);
+  EXPECT_GT(block_band(with), block_band(without) + 0.1);
+  EXPECT_GT(block_band(with), 0.8);
   EXPECT_TRUE(with.returned_home);
 }
 

@@ -72,7 +72,8 @@ TEST(WallFollower, HoldsTheBodyACentimetreOrTwoFromTheWallsAllRoundARoom) {
     ASSERT_GT(n, 100);
     EXPECT_TRUE(seen[0] && seen[1] && seen[2] && seen[3]) << "seed " << seed << ": not all four walls followed";
     EXPECT_GT(sum / n, 0.003) << "seed " << seed;
-    EXPECT_LT(sum / n, 0.03) << "seed " << seed;
+    // Measured: 1.1-1.3 cm (1.5-1.7 cm while the followed wall itself put the body in the corner zone).
+    EXPECT_LT(sum / n, 0.015) << "seed " << seed;
     EXPECT_LT(worst, 0.08) << "seed " << seed;
     EXPECT_LE(t.collisions, 3) << "seed " << seed;
     // Once round: back near the start (the corners' turns on the spot cut the loop a little).
@@ -221,7 +222,8 @@ TEST(WallFollower, RoundsABedsCornerIntoTheStripBehindADiagonalGapToAWardrobe) {
       entered += in_strip;
       worst_collisions = std::max(worst_collisions, t.collisions);
     }
-    // Measured with the fix: 27 and 25 of 30.
+    // Measured with the fix: 27 and 25 of 30; with the corner zone blind to the followed wall
+    // (the body 4 mm nearer it), 24 and 25.
     std::printf("wall on the %s: %d of 30 starts into the strip, at most %d collisions\n",
                 side == WallSide::kRight ? "right" : "left", entered, worst_collisions);
     EXPECT_GE(entered, 22) << (side == WallSide::kRight ? "wall on the right" : "wall on the left");

@@ -207,6 +207,18 @@ struct ApartmentCleanerOptions {
   // 47 and 22 m of about 95, and the living room's and the master bedroom's walls were never
   // followed (83.4 and 84.1 % against 88-90 % for the other seeds).
   bool edge_reverse = true;
+  // After the edge pass (and the pass the other way round), parts again on what the belief knows
+  // then: the pass scans the floor along every wall it follows, corners and rooms the parts never
+  // reached among them. Measured (session 19, min-warping, 10 seeds): family apartment 89.0 ->
+  // 89.2 % (every seed +0.0 ... +0.6), studio 92.0 -> 91.9 %, apartment_a 93.3 -> 93.5 %, 30/30
+  // docked; 2-3 parts and about 20 min more a run.
+  bool parts_after_edge_pass = true;
+  // After the edge pass, passes round the walls and furniture it never went round (WallIsland:
+  // the wall between three doors that open into each other, a bed in the middle of a room), at
+  // most this many, nearest first (0: off); islands with a rim shorter than island_min_rim [m]
+  // (legs, posts) are left.
+  int island_passes = 0;
+  double island_min_rim = 1.5;
   // [rad] the pass ends when the homing compass against the map nodes disagrees with the
   // estimate by this much on average (running mean over about 100 landmarks, each clipped at
   // 0.5 rad): the estimate is lost in the robot's own map, and a pass that cannot see its start
@@ -319,6 +331,9 @@ struct ApartmentCleanerOptions {
     v("edge_bypass_offset", edge_bypass_offset, 0.0, 1.0, "after a wedge the wall is followed this much further off [m] (0.15)");
     v("edge_bypass_length", edge_bypass_length, 0.0, 20.0, "... for this far [m] (1)");
     v("edge_reverse", edge_reverse, "an edge pass that ended wedged is followed by one from the dock the other way round, up to the first one's trail (on)");
+    v("island_passes", island_passes, 0, 1000, "after the edge pass, passes round at most this many walls and furniture it never went round, nearest first (0: off)");
+    v("island_min_rim", island_min_rim, 0.1, 100.0, "an island for island_passes has a rim at least this long [m] (1.5: not legs and posts)");
+    v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
 };
@@ -402,6 +417,15 @@ struct EdgePassRecord {
   int reverse_bumps = 0;
   int reverse_wedges = 0;
   std::string reverse_end = "not run";
+  // Parts run after the pass on the floor it scanned (ApartmentCleanerOptions::parts_after_edge_pass);
+  // -1: that round did not run.
+  int parts_after = -1;
+  // The passes round islands the first passes never went round (ApartmentCleanerOptions::island_passes).
+  int islands = -1;  // -1: not run
+  int island_closed = 0;  // of them, loops that closed
+  double island_length_m = 0.0;
+  int island_bumps = 0;
+  double parts_after_gain_m2 = 0.0;  // [m^2] what they cleaned by the robot's account
 };
 
 // How the final sweeps over the leftovers went (by the robot's own account; SweepUp after the
@@ -495,6 +519,10 @@ class ApartmentCleaner {
                      const PathFollowerOptions* options);
   // The estimated path back toward the dock (TrailHome), cut after `length` metres.
   std::vector<Eigen::Vector2d> TrailBack(double length) const;
+  // Adjoining parts (§10.1), one planner decision after another, until no candidate is worth
+  // one (or time runs out); between decisions, explorations and backups when nothing is.
+  void CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit, const PlanTo& plan_to,
+                  const std::function<void(const CleanerStatus&)>& on_cycle);
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const PlanTo& plan_to,
@@ -506,6 +534,22 @@ class ApartmentCleaner {
   // The edge pass (edge_pass): to the dock, then along the walls until the loop closes. reverse:
   // the pass the other way round after a wedge (edge_reverse), from the dock facing away from
   // the first pass's heading, until it meets the first pass's trail.
+  // The wall loop of the edge pass and the island passes: follows the wall on `side` from where
+  // the body stands until back within edge_loop_radius of the start after `departure` [m] away
+  // (and edge_loop_overlap on), at a point of `meet`, or at a limit (max_length [m],
+  // edge_pass_bumps, the edge_wedges-th wedge, a lost estimate). trail (may be null): the
+  // estimated positions every 0.1 m are appended.
+  struct WallLoopResult {
+    double travelled = 0.0;  // [m]
+    int bumps = 0;
+    int wedges = 0;
+    std::string end;  // as EdgePassRecord::end
+  };
+  WallLoopResult FollowWallLoop(WallSide side, double departure, double max_length,
+                                const std::vector<Eigen::Vector2d>& meet, std::vector<Eigen::Vector2d>* trail,
+                                const std::function<void(const CleanerStatus&)>& on_cycle);
+  // Passes round the islands of the belief no wall loop went round yet (island_passes).
+  void IslandPasses(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
   void EdgePass(const PlanTo& plan_to,
                 const std::function<void(const CleanerStatus&)>& on_cycle, bool reverse = false);
   // After a motion of the body: occupancy scans every scan_spacing, homing corrections against
@@ -565,6 +609,7 @@ class ApartmentCleaner {
   PathFollowerOptions close_follower_;      // sweeps and the way back (Retrace): sweep_lookahead
   int explorations_ = 0;
   int fresh_starts_ = 0;
+  int next_part_id_ = 1;            // part 0 runs from the dock
   Pose2 dock_;
   Pose2 last_mark_;
   int absorbed_nodes_ = 0;
@@ -586,6 +631,7 @@ class ApartmentCleaner {
   std::vector<RetraceSpan> retrace_spans_;  // stretches of estimated_path_ driven as retraces
   SweepRecord sweeps_;  // the final sweeps (both runs of SweepUp after an edge pass add up)
   std::vector<Eigen::Vector2d> edge_trail_;  // the first edge pass's estimated path, every 0.1 m
+  std::vector<Eigen::Vector2d> wall_trails_;  // every wall loop's estimated path (edge, reverse, islands)
   bool bumped_ = false;  // the last motion ended at the bumper
   CleanerStatus status_;
   std::function<void(const DecisionSnapshot&)> observer_;
