@@ -514,12 +514,16 @@ void ApartmentCleaner::IslandPasses(const PlanTo& plan_to, const std::function<v
     SetTransit(TransitPurpose::kToEdgePass);
     const TransitResult path = plan_to(checker, est.position(), best.position());
     if (!path.ok() || !Follow(path.path, best.theta, on_cycle)) continue;
-    // Round the island, its rim on the left; a loop of its rim's length and a little more.
+    // Round the island, its rim on the left. The body's centre runs round the rim 0.17 m off it,
+    // about the rim plus 2 pi 0.17 m; a loop whose start the estimate does not find again (with
+    // min-warping, mostly) ends a fifth of the rim and the overlap later.
     SetMode(CleanerMode::kEdge);
     std::vector<Eigen::Vector2d> trail(1, filter_.Estimate().position());
+    const double rim = best_island->rim_m;
+    const double loop_length = 1.2 * rim + 2.0 * kPi * config_.robot.radius() + config_.cleaner.edge_loop_overlap;
     const WallLoopResult loop =
-        FollowWallLoop(WallSide::kLeft, std::min(config_.cleaner.edge_loop_departure, 0.3 * best_island->rim_m),
-                       std::min(config_.cleaner.edge_pass_length, 2.0 * best_island->rim_m + 2.0), {}, &trail, on_cycle);
+        FollowWallLoop(WallSide::kLeft, std::min(config_.cleaner.edge_loop_departure, 0.3 * rim),
+                       std::min(config_.cleaner.edge_pass_length, loop_length), {}, &trail, on_cycle);
     wall_trails_.insert(wall_trails_.end(), trail.begin(), trail.end());
     ++edge_pass_.islands;
     edge_pass_.island_length_m += loop.travelled;

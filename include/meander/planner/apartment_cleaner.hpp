@@ -216,8 +216,11 @@ struct ApartmentCleanerOptions {
   // After the edge pass, passes round the walls and furniture it never went round (WallIsland:
   // the wall between three doors that open into each other, a bed in the middle of a room), at
   // most this many, nearest first (0: off); islands with a rim shorter than island_min_rim [m]
-  // (legs, posts) are left.
-  int island_passes = 0;
+  // (legs, posts) are left. Measured (session 19, min-warping, 10 seeds, with the wall
+  // follower's corner-zone fix): family apartment 90.0 % (9/10 docked) without, 90.3 % (10/10)
+  // with; the family's one island is the wall between the living room's, the kitchen's and the
+  // hall's doors (11 m of rim). Studio and apartment_a have none (one apartment_a seed of ten).
+  int island_passes = 8;
   double island_min_rim = 1.5;
   // [rad] the pass ends when the homing compass against the map nodes disagrees with the
   // estimate by this much on average (running mean over about 100 landmarks, each clipped at
@@ -331,7 +334,7 @@ struct ApartmentCleanerOptions {
     v("edge_bypass_offset", edge_bypass_offset, 0.0, 1.0, "after a wedge the wall is followed this much further off [m] (0.15)");
     v("edge_bypass_length", edge_bypass_length, 0.0, 20.0, "... for this far [m] (1)");
     v("edge_reverse", edge_reverse, "an edge pass that ended wedged is followed by one from the dock the other way round, up to the first one's trail (on)");
-    v("island_passes", island_passes, 0, 1000, "after the edge pass, passes round at most this many walls and furniture it never went round, nearest first (0: off)");
+    v("island_passes", island_passes, 0, 1000, "after the edge pass, passes round at most this many walls and furniture it never went round, nearest first (8; 0: off)");
     v("island_min_rim", island_min_rim, 0.1, 100.0, "an island for island_passes has a rim at least this long [m] (1.5: not legs and posts)");
     v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
