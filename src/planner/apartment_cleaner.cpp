@@ -740,7 +740,12 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   if (config_.cleaner.edge_pass && config_.cleaner.edge_reverse &&
       (edge_pass_.end == "wedged" || edge_pass_.end == "bumps") && !OutOfTime())
     EdgePass(plan_to, on_cycle, true);
-  if (config_.cleaner.edge_pass && config_.cleaner.island_passes > 0 && !OutOfTime()) IslandPasses(plan_to, on_cycle);
+  // Islands are what the pass did not go round: without a pass (no way to the dock) every wall is.
+  auto island_passes = [&] {
+    if (config_.cleaner.island_passes > 0 && edge_pass_.end != "no_way_to_dock" && !OutOfTime())
+      IslandPasses(plan_to, on_cycle);
+  };
+  if (config_.cleaner.edge_pass) island_passes();
   if (config_.cleaner.edge_pass && config_.cleaner.parts_after_edge_pass && !OutOfTime()) {
     // The edge pass has scanned the floor along every wall it followed, rooms and corners the
     // parts never reached among them: parts again on what the belief knows now (measured:
@@ -760,6 +765,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     // The sweeps have taken the body elsewhere (a way to the dock that bumped into the same
     // chair twenty times may open from there): the pass again, and the sweeps after it.
     EdgePass(plan_to, on_cycle);
+    island_passes();
     if (config_.cleaner.sweeps && edge_pass_.end != "no_way_to_dock") SweepUp(plan_to, on_cycle);
   }
 
