@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "meander/occupancy/distance_transform.hpp"
 
@@ -23,16 +24,15 @@ std::vector<WallIsland> UnfollowedWallIslands(const occupancy::OccupancyGrid2D& 
   const std::vector<float> to_trail = trail.empty() ? std::vector<float>(g.size(), 1e30f)
                                                     : occupancy::DistanceToMask(g, on_trail);
   const int n4[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  std::vector<int> label(g.size(), -1);
+  std::vector<uint8_t> seen(g.size(), 0);
   std::vector<WallIsland> out;
   std::vector<size_t> stack, members;
   for (size_t seed = 0; seed < g.size(); ++seed) {
-    if (label[seed] >= 0 || grid.cells[seed] != CellState::kOccupied) continue;
+    if (seen[seed] || grid.cells[seed] != CellState::kOccupied) continue;
     // One 8-connected component of occupied cells.
-    const int id = int(seed);
     members.clear();
     stack.assign(1, seed);
-    label[seed] = id;
+    seen[seed] = 1;
     while (!stack.empty()) {
       const size_t i = stack.back();
       stack.pop_back();
@@ -42,8 +42,8 @@ std::vector<WallIsland> UnfollowedWallIslands(const occupancy::OccupancyGrid2D& 
         for (int dc = -1; dc <= 1; ++dc) {
           if (!g.Contains(c + dc, r + dr)) continue;
           const size_t j = g.Index(c + dc, r + dr);
-          if (label[j] < 0 && grid.cells[j] == CellState::kOccupied) {
-            label[j] = id;
+          if (!seen[j] && grid.cells[j] == CellState::kOccupied) {
+            seen[j] = 1;
             stack.push_back(j);
           }
         }
@@ -56,10 +56,12 @@ std::vector<WallIsland> UnfollowedWallIslands(const occupancy::OccupancyGrid2D& 
     for (const size_t i : members) {
       const int c = int(i % size_t(g.width)), r = int(i / size_t(g.width));
       Eigen::Vector2d normal = Eigen::Vector2d::Zero();
-      for (const auto& d : n4)
-        if (state(c + d[0], r + d[1]) == CellState::kFree) normal += Eigen::Vector2d(d[0], d[1]);
       bool beside_free = false;
-      for (const auto& d : n4) beside_free = beside_free || state(c + d[0], r + d[1]) == CellState::kFree;
+      for (const auto& d : n4)
+        if (state(c + d[0], r + d[1]) == CellState::kFree) {
+          normal += Eigen::Vector2d(d[0], d[1]);
+          beside_free = true;
+        }
       if (!beside_free) continue;
       ++rim;
       sum += g.CellCenter(c, r);
