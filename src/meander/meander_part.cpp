@@ -263,15 +263,24 @@ void MeanderPart::CaptureNode(bool correct) {
     // No border lane (a first lane across lane ends, from a frontier or on free floor): home
     // against earlier parts' nodes around the robot, one per sector, so that the first lane is
     // not on odometry alone (§10.1: "referring to nearby landmark views").
-    for (int id : map_.NodesAround(est.position(), spec_.nearby_landmark_radius, 4))
-      if (map_.node(id).part_id != spec_.part_id) AddHoming(p, id, p.node.view, est, localization::HomingCue::kBoth);
+    if (spec_.landmark_in_sight) {
+      const auto usable = [&](const topomap::MapNode& n) {
+        return n.part_id != spec_.part_id && spec_.landmark_in_sight(est.position(), n.estimate.position());
+      };
+      for (int id : map_.NodesAround(est.position(), spec_.nearby_landmark_radius, 4, usable))
+        AddHoming(p, id, p.node.view, est, localization::HomingCue::kBoth);
+    } else {
+      for (int id : map_.NodesAround(est.position(), spec_.nearby_landmark_radius, 4))
+        if (map_.node(id).part_id != spec_.part_id) AddHoming(p, id, p.node.view, est, localization::HomingCue::kBoth);
+    }
   }
   if (options_.corrections && spec_.cross_landmark_radius > 0.0) {
     // Earlier parts' nodes around the robot that are not landmarks already (PartSpec). The
     // search finishes before AddHoming extends landmark_ids.
     const std::vector<int>& chosen = p.landmark_ids;
     const auto other = [&](const topomap::MapNode& n) {
-      return n.part_id != spec_.part_id && std::find(chosen.begin(), chosen.end(), n.id) == chosen.end();
+      return n.part_id != spec_.part_id && std::find(chosen.begin(), chosen.end(), n.id) == chosen.end() &&
+             (!spec_.landmark_in_sight || spec_.landmark_in_sight(est.position(), n.estimate.position()));
     };
     for (int id : map_.NodesAround(est.position(), spec_.cross_landmark_radius, spec_.cross_landmark_sectors, other))
       AddHoming(p, id, p.node.view, est, localization::HomingCue::kBoth);

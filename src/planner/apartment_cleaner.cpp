@@ -8,12 +8,14 @@
 #include <limits>
 
 #include "meander/core/angles.hpp"
+#include "meander/occupancy/sight_line.hpp"
 #include "meander/planner/backing_out.hpp"
 #include "meander/planner/edge_band.hpp"
 #include "meander/planner/footprint_checker.hpp"
 #include "meander/planner/map_likelihood_field.hpp"
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/transit_cost_map.hpp"
+#include "meander/planner/wedge_escape.hpp"
 
 namespace meander::planner {
 namespace {
@@ -277,7 +279,11 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
     *since_correction = 0.0;
     const Pose2 est = filter_.Estimate();
     const std::vector<int> ids =
-        map_.NodesAround(est.position(), config_.cleaner.transit_landmark_radius, config_.cleaner.transit_landmark_sectors);
+        config_.cleaner.landmark_sight_lines
+            ? LandmarksAround(est.position(), config_.cleaner.sight_landmark_radius,
+                              config_.cleaner.transit_landmark_sectors, [](const topomap::MapNode&) { return true; })
+            : map_.NodesAround(est.position(), config_.cleaner.transit_landmark_radius,
+                               config_.cleaner.transit_landmark_sectors);
     if (!ids.empty()) {
       const homing::View view = robot_.CaptureView();
       std::vector<localization::LandmarkMeasurement> ms;
@@ -299,6 +305,26 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
     }
     MaybeRelocalize();
   }
+}
+
+bool ApartmentCleaner::LandmarkInSight(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  if (!sight_grid_ || way_travelled_ - sight_grid_travel_ >= 1.0 || size_t(map_.size()) >= sight_grid_nodes_ + 10) {
+    occupancy::ProjectionOptions po;
+    po.resolution = config_.cleaner.belief_resolution;
+    po.z_min = 0.0;
+    po.z_max = config_.robot.height;
+    sight_grid_ = std::make_unique<occupancy::OccupancyGrid2D>(occupancy_.Project(po));
+    sight_grid_travel_ = way_travelled_;
+    sight_grid_nodes_ = size_t(map_.size());
+  }
+  return occupancy::SightLineClear(*sight_grid_, from, to);
+}
+
+std::vector<int> ApartmentCleaner::LandmarksAround(const Eigen::Vector2d& position, double radius, int sectors,
+                                                   const std::function<bool(const topomap::MapNode&)>& accept) {
+  return map_.NodesAround(position, radius, sectors, [&](const topomap::MapNode& n) {
+    return accept(n) && LandmarkInSight(position, n.estimate.position());
+  });
 }
 
 void ApartmentCleaner::MaybeRelocalize() {
@@ -478,7 +504,6 @@ void ApartmentCleaner::IslandPasses(const PlanTo& plan_to, const std::function<v
   std::vector<Eigen::Vector2d> tried;  // centroids of the islands tried (each once)
   edge_pass_.islands = 0;
   for (int k = 0; k < config_.cleaner.island_passes && !OutOfTime(); ++k) {
-    if (bumped_) BackOff(on_cycle);
     const occupancy::OccupancyGrid2D grid = BeliefGrid();
     const FootprintChecker checker(grid, config_.robot.radius());
     const Pose2 est = filter_.Estimate();
@@ -511,8 +536,11 @@ void ApartmentCleaner::IslandPasses(const PlanTo& plan_to, const std::function<v
     }
     if (!best_island) break;
     tried.push_back(best_island->centroid);
+    // Off whatever the last loop ended against, only when there is an island to drive to: the
+    // step after the island passes backs off itself.
+    if (bumped_) BackOff(on_cycle);
     SetTransit(TransitPurpose::kToEdgePass);
-    const TransitResult path = plan_to(checker, est.position(), best.position());
+    const TransitResult path = plan_to(checker, filter_.Estimate().position(), best.position());
     if (!path.ok() || !Follow(path.path, best.theta, on_cycle)) continue;
     // Round the island, its rim on the left. The body's centre runs round the rim 0.17 m off it,
     // about the rim plus 2 pi 0.17 m; a loop whose start the estimate does not find again (with
@@ -665,27 +693,16 @@ std::vector<Eigen::Vector2d> ApartmentCleaner::TrailHome() const {
 }
 
 void ApartmentCleaner::Escape(const std::function<void(const CleanerStatus&)>& on_cycle) {
-  // Wedged (every way out so far bumped at once: among chair legs the beams miss, say): try the
-  // eight headings in turn, each with a short drive forward, until one drive does not bump.
-  const double v = config_.follower.speed, dt = robot_.CycleTime();
-  const double start_heading = filter_.Estimate().theta;
-  for (int k = 1; k <= 8 && !OutOfTime(); ++k) {
-    TurnOnSpotTo(WrapAngle(start_heading + k * kPi / 4), 0.05, 200, false, on_cycle);
-    bool bumped = false;
-    const int n = int(std::ceil(config_.cleaner.escape_distance / (v * dt)));
-    for (int i = 0; i < n && !bumped; ++i) {
-      const WheelOdometry odo = robot_.Step({v, v});
-      filter_.Predict(odo, filter_.options().k_odo);
-      transit_length_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
-      bumped = robot_.Bumped();
-      Cycle(on_cycle);
-    }
-    if (!bumped) {
-      bumped_ = false;
-      return;
-    }
-  }
-  bumped_ = true;
+  WedgeEscapeOptions o;
+  o.tries = config_.cleaner.escape_tries;
+  o.run = config_.cleaner.escape_run;
+  o.speed = config_.follower.speed;
+  o.turn_speed = config_.follower.turn_speed;
+  const auto cycle = [&](const WheelOdometry& odo, bool driving) {
+    if (driving) transit_length_ += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+    Cycle(on_cycle);
+  };
+  bumped_ = !EscapeWedge(o, robot_, filter_, config_.robot.half_axle, cycle, [this] { return OutOfTime(); });
 }
 
 void ApartmentCleaner::TurnOnSpotTo(double heading, double tolerance, int max_cycles, bool stop_at_time_limit,
@@ -980,6 +997,13 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
     if (cand.border_lane_id) spec.border_lane = topomap::LaneKey{cand.parent_part, *cand.border_lane_id};
     spec.nearby_landmark_radius = config_.cleaner.transit_landmark_radius;  // used only without a border lane
     spec.cross_landmark_radius = config_.cleaner.part_cross_landmark_radius;
+    if (config_.cleaner.landmark_sight_lines) {
+      spec.nearby_landmark_radius = config_.cleaner.sight_landmark_radius;
+      if (spec.cross_landmark_radius > 0.0) spec.cross_landmark_radius = config_.cleaner.sight_landmark_radius;
+      spec.landmark_in_sight = [this](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+        return LandmarkInSight(from, to);
+      };
+    }
     spec.cross_landmark_sectors = config_.cleaner.transit_landmark_sectors;
     // The part the planner chose, not a different one: its lanes are never longer than the first
     // lane along the border (§10.1), and it has at most a couple of lanes more than predicted, so

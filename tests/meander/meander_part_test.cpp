@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <vector>
 
 namespace meander::meander {
 namespace {
@@ -50,6 +51,7 @@ class FakeRobot : public control::RobotInterface, public homing::HomingMethod {
                                  const std::optional<homing::HomingPrediction>&) override {
     const Pose2 s = captures_.at(snap.capture_id), c = captures_.at(cur.capture_id);
     ++calls_;
+    homed_to_.push_back(s);
     return {true, WrapAngle(std::atan2(s.y - c.y, s.x - c.x) - c.theta), WrapAngle(s.theta - c.theta), 0.0};
   }
   bool NeedsImages() const override { return false; }
@@ -58,6 +60,7 @@ class FakeRobot : public control::RobotInterface, public homing::HomingMethod {
   void Place(const Pose2& pose) { pose_ = pose; }  // carried elsewhere (between parts)
   double max_y() const { return max_y_; }
   int calls() const { return calls_; }
+  const std::vector<Pose2>& homed_to() const { return homed_to_; }  // every snapshot's true pose homed to
 
  private:
   double w_, d_;
@@ -65,6 +68,7 @@ class FakeRobot : public control::RobotInterface, public homing::HomingMethod {
   SimTime now_ = 0.0;
   double max_y_ = 0.0;
   int calls_ = 0;
+  std::vector<Pose2> homed_to_;
   std::map<int64_t, Pose2> captures_;
 };
 
@@ -177,6 +181,32 @@ TEST(MeanderPart, FirstLaneWithoutBorderLaneHomesAgainstNearbyNodesOfEarlierPart
       EXPECT_EQ(progress.homing_calls, 0);
       EXPECT_EQ(rig.robot.calls(), calls_before);
     }
+  }
+}
+
+// Nearby and cross-part landmarks are only nodes the robot's map shows in sight (a wall
+// believed at x = 1.2 hides the end of part 0's lane); without the sight test the same lane homes
+// against nodes on both sides of it.
+TEST(MeanderPart, NearbyAndCrossLandmarksAreOnlyNodesInSight) {
+  for (const bool sight : {false, true}) {
+    Rig rig(4.0, 3.0, {0.5, 0.3, 0.0});
+    RunOneLanePart(rig, 1.0);  // part 0's nodes from x = 0.5 to 1.5 along y = 0.3
+    const size_t homed_before = rig.robot.homed_to().size();
+    PartSpec next = NextPartWithoutBorder(kPi / 2, Side::kLeft, 0.8);  // from x = 1.5 along +y
+    next.nearby_landmark_radius = 1.0;
+    next.cross_landmark_radius = 1.0;
+    if (sight) {
+      next.landmark_in_sight = [](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+        return (from.x() < 1.2) == (to.x() < 1.2);
+      };
+    }
+    RunOneLane(rig, next);
+    int beyond = 0, before = 0;
+    for (size_t i = homed_before; i < rig.robot.homed_to().size(); ++i)
+      (rig.robot.homed_to()[i].x < 1.2 ? before : beyond) += 1;
+    EXPECT_GT(beyond, 0) << sight;  // the robot itself stands beyond the wall: those stay in sight
+    if (sight) EXPECT_EQ(before, 0);
+    else EXPECT_GT(before, 0);
   }
 }
 

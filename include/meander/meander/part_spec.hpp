@@ -43,6 +43,10 @@ struct PartSpec {
   // landmark views"). 0 = none (the paper's part).
   double cross_landmark_radius = 0.0;
   int cross_landmark_sectors = 4;
+  // Whole-apartment runs: whether the robot's own map shows the node at `to` in sight from `from`
+  // (both estimates). The nearby and cross-part landmarks above are chosen among those only, so
+  // that no homing call goes to a view behind a wall. Empty: every node counts (the paper's part).
+  std::function<bool(const Eigen::Vector2d& from, const Eigen::Vector2d& to)> landmark_in_sight;
   // [m] lanes end after this length; 0 = no limit beyond snapshots, obstacles and the previous lane.
   double max_lane_length = 0.0;
   // The robot's belief of what it has already cleaned (whole-apartment runs): the share [0, 1] of

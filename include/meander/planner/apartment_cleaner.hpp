@@ -77,6 +77,17 @@ struct ApartmentCleanerOptions {
   // docs/RESULTS.md), 10 seeds: family 85.9 -> 86.3 %, docked 8 -> 10; apartment_a 89.4 -> 90.7 %,
   // 8 -> 10; studio 91.7 -> 91.5 %, 10 both. On, 1 m.
   double part_cross_landmark_radius = 1.0;
+  // Landmarks on transits, on first lanes without a border lane and across parts are only map
+  // nodes the robot's occupancy map shows in sight: no occupied cell on the line between the
+  // estimate and the node's estimate (occupancy/sight_line.hpp). By distance alone, a robot in the
+  // hall took the living room's nodes behind the wall, 0.5 m away; min-warping matched none of
+  // them, and the first lane drove 2 m on odometry and turned the hall by 0.3 rad in the belief
+  // (family apartment, min-warping, seeds 1, 3, 4, 7: the first lane into the hall, session 20).
+  bool landmark_sight_lines = true;
+  // [m] with landmark_sight_lines, landmarks are searched this far (instead of
+  // transit_landmark_radius and part_cross_landmark_radius): the nodes in sight along a corridor
+  // lie further back than the ones behind its walls.
+  double sight_landmark_radius = 1.0;
   int max_drops = 3;                  // a start that failed this often (from different places) is dropped for good
   double retry_distance = 0.5;        // [m] a failed start is retried only from at least this far away
   int max_stuck_backups = 6;          // backups along the trail (1, 2, 4, ... m) when nothing is reachable, per part
@@ -128,7 +139,18 @@ struct ApartmentCleanerOptions {
   // Planned paths or trails home, each after a bump (8 left 3 of 15 noisy runs short of the dock
   // after the edge pass had brought them among table legs: measured, docs/RESULTS.md session 5).
   int return_attempts = 20;
-  double escape_distance = 0.05;      // [m] a way home that bumps before this is wedged: Escape()
+  // [m] a way home that bumps before this is wedged: Escape(). Under a chair the body drives up
+  // to 0.1-0.2 m before a leg stops it.
+  double escape_distance = 0.3;
+  // Escape() (planner/wedge_escape.hpp) turns to escape_tries headings in turn (golden-angle
+  // steps, so that no two repeat) and drives each until it bumps or has run escape_run, then back.
+  // Only a run that long says the body is out: under a chair (legs 0.34 m apart, 5 mm to spare
+  // each side) the body moves a few cm in any direction without a bump and is out only 0.39 m
+  // from the chair's centre. Before (eight headings, out after 0.05 m), bodies under chairs
+  // "escaped" inside the cage and never got home (apartment_a seed 7, family seed 6, min-warping,
+  // session 20).
+  double escape_run = 0.4;            // [m]
+  int escape_tries = 150;
   double return_time = 1800.0;        // [s] the way home may run this long beyond max_sim_time
   bool dock_homing = true;
   double dock_homing_step = 0.1;    // [m]
@@ -270,6 +292,8 @@ struct ApartmentCleanerOptions {
     v("transit_correction_distance", transit_correction_distance, 0.01, 10.0, "homing correction spacing on transit [m] (§3.3: 0.1)");
     v("transit_landmark_radius", transit_landmark_radius, 0.1, 10.0, "landmark search radius on transit [m] (1.0)");
     v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
+    v("landmark_sight_lines", landmark_sight_lines, "landmarks only among map nodes in sight in the robot's occupancy map (on)");
+    v("sight_landmark_radius", sight_landmark_radius, 0.1, 10.0, "landmark search radius with landmark_sight_lines [m] (1.0)");
     v("part_cross_landmark_radius", part_cross_landmark_radius, 0.0, 10.0,
       "parts' nodes also home against other parts' nodes within this, one per transit sector [m] (1; 0: off)");
     v("max_drops", max_drops, 1, 1000, "failures after which a candidate start is dropped for good (3)");
@@ -286,7 +310,9 @@ struct ApartmentCleanerOptions {
     v("fresh_starts", fresh_starts, 0, 1000, "times per run the failures are forgotten when nothing is left to try (1)");
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
     v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (20)");
-    v("escape_distance", escape_distance, 0.0, 1.0, "a way home bumping before this is wedged: try 8 headings [m] (0.05)");
+    v("escape_distance", escape_distance, 0.0, 1.0, "a way home bumping before this is wedged: Escape() [m] (0.3)");
+    v("escape_run", escape_run, 0.01, 2.0, "a wedged body is out after a drive this long without a bump [m] (0.4)");
+    v("escape_tries", escape_tries, 1, 1000, "headings a wedged body tries, each driven until a bump or escape_run (150)");
     v("return_time", return_time, 0.0, 1e6, "the way home may run this long beyond max_sim_time [s] (1800)");
     v("dock_homing", dock_homing, "the last metres home by visual homing on the view stored at the dock (on)");
     v("dock_homing_step", dock_homing_step, 0.01, 1.0, "step along the home vector when homing on the dock view [m] (0.1)");
@@ -560,8 +586,8 @@ class ApartmentCleaner {
   void UpdateOnTheWay(double moved, double* since_scan, double* since_correction);
   // The correction against the robot's own map (map_correction) with this scan, when due.
   void CorrectAgainstMap(const RangeScan& scan);
-  // Wedged: turns to each of eight headings and drives escape_distance until a drive does not
-  // bump (bumped_ says whether one did).
+  // Wedged: turns to escape_tries headings in turn and drives each until it bumps or has run
+  // escape_run; stops at the first that did not bump (bumped_ says whether every one did).
   void Escape(const std::function<void(const CleanerStatus&)>& on_cycle);
   // Turns on the spot toward `heading` (estimate) until within `tolerance` [rad], for at most
   // `max_cycles` cycles; stop_at_time_limit: also stops when the time is up.
@@ -620,6 +646,14 @@ class ApartmentCleaner {
   bool returned_home_ = false;
   int transit_bumps_ = 0;
   std::shared_ptr<const localization::LikelihoodField> field_;  // of the occupancy map (map_correction)
+  // Sight lines to landmarks (landmark_sight_lines) on the occupancy map's 2-D view, projected
+  // again after every metre of travel or ten map nodes.
+  bool LandmarkInSight(const Eigen::Vector2d& from, const Eigen::Vector2d& to);
+  std::vector<int> LandmarksAround(const Eigen::Vector2d& position, double radius, int sectors,
+                                   const std::function<bool(const topomap::MapNode&)>& accept);
+  std::unique_ptr<occupancy::OccupancyGrid2D> sight_grid_;
+  double sight_grid_travel_ = 0.0;
+  size_t sight_grid_nodes_ = 0;
   double since_field_ = 0.0, since_map_correction_ = 0.0;  // [m] travel on the way
   size_t field_parts_ = 0;  // parts run when field_ was built
   double compass_disagreement_ = 0.0;  // [rad] running mean |measured - predicted compass| on the way
