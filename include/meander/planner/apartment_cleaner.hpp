@@ -83,7 +83,13 @@ struct ApartmentCleanerOptions {
   // hall took the living room's nodes behind the wall, 0.5 m away; min-warping matched none of
   // them, and the first lane drove 2 m on odometry and turned the hall by 0.3 rad in the belief
   // (family apartment, min-warping, seeds 1, 3, 4, 7: the first lane into the hall, session 20).
-  bool landmark_sight_lines = true;
+  // Off: measured with min-warping (docs/RESULTS.md, session 20), the family apartment lost its
+  // heading less often (4.6 against 9.7 % of the time over seeds 1-10, 5.9 against 7.1 % over
+  // seeds 11-20) and its seed 3 gained 2.5 points, but coverage was lower (seeds 11-20: family
+  // 89.7 against 90.6 %, apartment_a 92.7 against 94.0 %). Family seed 15 lost 4.8 points with
+  // its heading lost 31 % of the time: belief cells seen at a drifted estimate block the sight
+  // lines and leave the robot with no landmark at all.
+  bool landmark_sight_lines = false;
   // [m] with landmark_sight_lines, landmarks are searched this far (instead of
   // transit_landmark_radius and part_cross_landmark_radius): the nodes in sight along a corridor
   // lie further back than the ones behind its walls.
@@ -292,7 +298,7 @@ struct ApartmentCleanerOptions {
     v("transit_correction_distance", transit_correction_distance, 0.01, 10.0, "homing correction spacing on transit [m] (§3.3: 0.1)");
     v("transit_landmark_radius", transit_landmark_radius, 0.1, 10.0, "landmark search radius on transit [m] (1.0)");
     v("transit_landmark_sectors", transit_landmark_sectors, 1, 16, "landmark sectors on transit (4)");
-    v("landmark_sight_lines", landmark_sight_lines, "landmarks only among map nodes in sight in the robot's occupancy map (on)");
+    v("landmark_sight_lines", landmark_sight_lines, "landmarks only among map nodes in sight in the robot's occupancy map (off)");
     v("sight_landmark_radius", sight_landmark_radius, 0.1, 10.0, "landmark search radius with landmark_sight_lines [m] (1.0)");
     v("part_cross_landmark_radius", part_cross_landmark_radius, 0.0, 10.0,
       "parts' nodes also home against other parts' nodes within this, one per transit sector [m] (1; 0: off)");
