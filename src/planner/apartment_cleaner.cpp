@@ -130,12 +130,16 @@ void ApartmentCleaner::Cycle(const std::function<void(const CleanerStatus&)>& on
   if (on_cycle) on_cycle(status_);
 }
 
-occupancy::OccupancyGrid2D ApartmentCleaner::BeliefGrid() const {
+occupancy::ProjectionOptions ApartmentCleaner::BeliefProjection() const {
   occupancy::ProjectionOptions po;
   po.resolution = config_.cleaner.belief_resolution;
   po.z_min = 0.0;
   po.z_max = config_.robot.height;
-  occupancy::OccupancyGrid2D grid = occupancy::FillUnknownPinholes(occupancy_.Project(po));
+  return po;
+}
+
+occupancy::OccupancyGrid2D ApartmentCleaner::BeliefGrid() const {
+  occupancy::OccupancyGrid2D grid = occupancy::FillUnknownPinholes(occupancy_.Project(BeliefProjection()));
   // The dock is free by definition (the robot started there); later scans at drifted estimates
   // must not wall it in, or the robot could never plan its way home.
   const auto& g = grid.geometry;
@@ -280,8 +284,8 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
     const Pose2 est = filter_.Estimate();
     const std::vector<int> ids =
         config_.cleaner.landmark_sight_lines
-            ? LandmarksAround(est.position(), config_.cleaner.sight_landmark_radius,
-                              config_.cleaner.transit_landmark_sectors, [](const topomap::MapNode&) { return true; })
+            ? LandmarksInSight(est.position(), config_.cleaner.sight_landmark_radius,
+                               config_.cleaner.transit_landmark_sectors)
             : map_.NodesAround(est.position(), config_.cleaner.transit_landmark_radius,
                                config_.cleaner.transit_landmark_sectors);
     if (!ids.empty()) {
@@ -309,22 +313,16 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
 
 bool ApartmentCleaner::LandmarkInSight(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
   if (!sight_grid_ || way_travelled_ - sight_grid_travel_ >= 1.0 || size_t(map_.size()) >= sight_grid_nodes_ + 10) {
-    occupancy::ProjectionOptions po;
-    po.resolution = config_.cleaner.belief_resolution;
-    po.z_min = 0.0;
-    po.z_max = config_.robot.height;
-    sight_grid_ = std::make_unique<occupancy::OccupancyGrid2D>(occupancy_.Project(po));
+    sight_grid_ = std::make_unique<occupancy::OccupancyGrid2D>(occupancy_.Project(BeliefProjection()));
     sight_grid_travel_ = way_travelled_;
     sight_grid_nodes_ = size_t(map_.size());
   }
   return occupancy::SightLineClear(*sight_grid_, from, to);
 }
 
-std::vector<int> ApartmentCleaner::LandmarksAround(const Eigen::Vector2d& position, double radius, int sectors,
-                                                   const std::function<bool(const topomap::MapNode&)>& accept) {
-  return map_.NodesAround(position, radius, sectors, [&](const topomap::MapNode& n) {
-    return accept(n) && LandmarkInSight(position, n.estimate.position());
-  });
+std::vector<int> ApartmentCleaner::LandmarksInSight(const Eigen::Vector2d& position, double radius, int sectors) {
+  return map_.NodesAround(position, radius, sectors,
+                          [&](const topomap::MapNode& n) { return LandmarkInSight(position, n.estimate.position()); });
 }
 
 void ApartmentCleaner::MaybeRelocalize() {
@@ -357,11 +355,7 @@ void ApartmentCleaner::CorrectAgainstMap(const RangeScan& scan) {
   if (since_map_correction_ < config_.cleaner.map_correction_spacing) return;
   since_map_correction_ = 0.0;
   if (field_ == nullptr || since_field_ >= config_.cleaner.map_field_refresh || field_parts_ != parts_.size()) {
-    occupancy::ProjectionOptions po;
-    po.resolution = config_.cleaner.belief_resolution;
-    po.z_min = 0.0;
-    po.z_max = config_.robot.height;
-    field_ = std::make_shared<const localization::LikelihoodField>(MapLikelihoodField(occupancy_.Project(po)));
+    field_ = std::make_shared<const localization::LikelihoodField>(MapLikelihoodField(occupancy_.Project(BeliefProjection())));
     since_field_ = 0.0;
     field_parts_ = parts_.size();
   }

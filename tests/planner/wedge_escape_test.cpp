@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "meander/core/angles.hpp"
+#include "meander/core/robot_geometry.hpp"
 #include "meander/sim/simulated_robot.hpp"
 #include "meander/world/floor_plan_builder.hpp"
 #include "meander/world/range_sensor.hpp"

@@ -508,6 +508,8 @@ class ApartmentCleaner {
   const occupancy::OccupancyMap& occupancy() const { return occupancy_; }
   // The current 2-D view of the occupancy map (planning grid).
   occupancy::OccupancyGrid2D BeliefGrid() const;
+  // The occupancy map's 2-D view at the planning resolution over the body's height band.
+  occupancy::ProjectionOptions BeliefProjection() const;
   const occupancy::PortCoverage& belief_cleaned() const { return *cleaned_; }
   const std::vector<Pose2>& estimated_path() const { return estimated_path_; }
   const std::vector<PartRecord>& parts() const { return parts_; }
@@ -655,8 +657,7 @@ class ApartmentCleaner {
   // Sight lines to landmarks (landmark_sight_lines) on the occupancy map's 2-D view, projected
   // again after every metre of travel or ten map nodes.
   bool LandmarkInSight(const Eigen::Vector2d& from, const Eigen::Vector2d& to);
-  std::vector<int> LandmarksAround(const Eigen::Vector2d& position, double radius, int sectors,
-                                   const std::function<bool(const topomap::MapNode&)>& accept);
+  std::vector<int> LandmarksInSight(const Eigen::Vector2d& position, double radius, int sectors);
   std::unique_ptr<occupancy::OccupancyGrid2D> sight_grid_;
   double sight_grid_travel_ = 0.0;
   size_t sight_grid_nodes_ = 0;

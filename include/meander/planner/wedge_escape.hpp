@@ -11,7 +11,6 @@
 #include <functional>
 
 #include "meander/control/robot_interface.hpp"
-#include "meander/core/robot_geometry.hpp"
 #include "meander/localization/particle_filter.hpp"
 
 namespace meander::planner {
@@ -35,9 +34,9 @@ using EscapeCycle = std::function<void(const WheelOdometry& odometry, bool drivi
 // Tries options.tries headings, the k-th at start + k x the golden angle (no two alike, spread
 // evenly however many are tried), turning on the spot to each (the disk touches nothing while it
 // turns) and driving until the bumper fires or options.run is driven; after a bump it drives
-// back as far as it came, so that every try starts from about the same place. Every cycle goes through
-// the filter's prediction (k_odo of the filter's options) and then on_cycle. Returns true at the
-// first drive that ran its whole length; false when every try bumped or `stop` said so.
+// back as far as it came, so that every try starts from about the same place. Every cycle goes
+// through the filter's prediction (k_odo of the filter's options) and then on_cycle. Returns true
+// at the first drive that ran its whole length; false when every try bumped or `stop` said so.
 bool EscapeWedge(const WedgeEscapeOptions& options, control::RobotInterface& robot,
                  localization::ParticleFilter& filter, double half_axle, const EscapeCycle& on_cycle,
                  const std::function<bool()>& stop);
