@@ -1,5 +1,6 @@
 #include "meander/planner/apartment_cleaner.hpp"
 #include "meander/planner/wall_islands.hpp"
+#include "meander/planner/exploration_goal.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -626,41 +627,12 @@ std::optional<Eigen::Vector2d> ApartmentCleaner::ExplorationGoal(const occupancy
                                                                   const FootprintChecker& checker,
                                                                   const TransitCostMap& costs,
                                                                   const Eigen::Vector2d& from) const {
-  const occupancy::GridGeometry& g = grid.geometry;
-  const double reach = config_.cleaner.exploration_reach;
-  std::optional<Eigen::Vector2d> best;
-  double best_cost = std::numeric_limits<double>::infinity();
-  const int stride = std::max(1, int(std::lround(0.15 / g.resolution)));
-  for (int r = 0; r < g.height; r += stride)
-    for (int c = 0; c < g.width; c += stride) {
-      if (grid.cells[g.Index(c, r)] != occupancy::CellState::kFree) continue;
-      const Eigen::Vector2d p = g.CellCenter(c, r);
-      if ((p - from).norm() < reach || !checker.IsValid(p, config_.transit.margin)) continue;
-      bool seen_before = false;
-      for (const Eigen::Vector2d& e : explored_) seen_before = seen_before || (e - p).norm() < reach;
-      if (seen_before) continue;
-      // Unknown floor within reach in one of 8 directions, with nothing seen occupied before it:
-      // unknown cells behind a wall (outside the apartment, inside furniture) open up nothing.
-      bool frontier = false;
-      for (int k = 0; k < 8 && !frontier; ++k) {
-        const Eigen::Vector2d dir(std::cos(k * kPi / 4), std::sin(k * kPi / 4));
-        for (double s = g.resolution; s <= reach + 1e-9; s += g.resolution) {
-          const occupancy::CellState st = grid.AtPoint(p + s * dir);
-          if (st == occupancy::CellState::kOccupied) break;
-          if (st == occupancy::CellState::kUnknown) {
-            frontier = true;
-            break;
-          }
-        }
-      }
-      if (!frontier) continue;
-      const double cost = costs.CostTo(p);
-      if (cost < best_cost) {
-        best_cost = cost;
-        best = p;
-      }
-    }
-  return best;
+  ExplorationGoalOptions o;
+  o.reach = config_.cleaner.exploration_reach;
+  o.min_opening = config_.cleaner.exploration_opening;
+  return ChooseExplorationGoal(
+      grid, from, explored_, [&](const Eigen::Vector2d& p) { return checker.IsValid(p, config_.transit.margin); },
+      [&](const Eigen::Vector2d& p) { return costs.CostTo(p); }, o);
 }
 
 std::vector<Eigen::Vector2d> ApartmentCleaner::TrailHome() const {
@@ -1060,10 +1032,10 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     }
     // ... or, when the belief walls the robot in (scans at drifted estimates), its own trail,
     // which the body has driven (§10.1: "use the map to return to its starting point"): first
-    // the way it just came, 0.5, 1, 2 m (out of a passage too tight for a planned path; the
+    // the way it just came, 0.5, 1, 2, ... m (out of a passage too tight for a planned path; the
     // trail home cuts loops and may cut a corner there), then the whole trail home.
     if (!config_.cleaner.trail_home) break;
-    if (retraced < 3) {
+    if (retraced < config_.cleaner.return_retraces) {
       const RetracePath back = Retrace(0.5 * std::ldexp(1.0, retraced++));
       if (back.points.size() >= 2) {
         FollowRetrace(back, on_cycle, &close_follower_);

@@ -109,6 +109,30 @@ TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
   EXPECT_GE(r.sweeps.abandoned_m2, 0.0);
 }
 
+// The beams sample a wall only where they end, so the walls of the robot's map have gaps: with
+// the rule before session 21 each gap was an exploration goal, and the robot drove from gap to
+// gap along walls it had seen (HouseExpo 75555…, one empty room, perfect localisation: 88 m).
+// Now an opening narrower than the body opens up nothing, and the door is still found.
+TEST(RunCleaning, ExplorationDrivesOnlyToOpeningsTheBodyCouldPass) {
+  const world::FloorPlan plan = TwoRooms();
+  auto run = [&plan](double opening) {
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+    c.cleaner.cleaner.exploration_opening = opening;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  };
+  const CleaningRunResult now = run(0.33), before = run(0.0);
+  auto exploring = [](const CleaningRunResult& r) {
+    const auto it = r.transit_by_purpose_m.find("exploration");
+    return it == r.transit_by_purpose_m.end() ? 0.0 : it->second;
+  };
+  std::printf("exploration %.1f m (before: %.1f m), coverage %.3f (%.3f), simulated %.0f s (%.0f s)\n", exploring(now),
+              exploring(before), now.truth.coverage, before.truth.coverage, now.sim_time_s, before.sim_time_s);
+  EXPECT_GT(exploring(before), 5.0);
+  EXPECT_LT(exploring(now), 0.5 * exploring(before));
+  EXPECT_GT(now.truth.coverage, before.truth.coverage - 0.01);
+  EXPECT_TRUE(now.returned_home);
+}
+
 // A peg under the range beams (3 cm high: the beams at 5 cm pass over it, the body does not),
 // 0.32 m from the right room's north wall: the edge pass bumps into it, and with
 // edge_pass_bumps = 3 it ends there, as a pass ends that is wedged among chair legs. The walls

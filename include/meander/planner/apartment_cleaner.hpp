@@ -145,6 +145,11 @@ struct ApartmentCleanerOptions {
   // Planned paths or trails home, each after a bump (8 left 3 of 15 noisy runs short of the dock
   // after the edge pass had brought them among table legs: measured, docs/RESULTS.md session 5).
   int return_attempts = 20;
+  // When no way home can be planned, first the way the body came, 0.5, 1, 2, ... m, this many
+  // times (each a planning attempt again), then the trail home (measured: family apartment,
+  // perfect localisation, seed 5: in a pocket behind a chair and under a desk, three retraces of
+  // 3.5 m in all and 20 trails home, each cutting a corner through the legs, got it nowhere).
+  int return_retraces = 7;
   // [m] a way home that bumps before this is wedged: Escape(). Under a chair the body drives up
   // to 0.1-0.2 m before a leg stops it.
   double escape_distance = 0.3;
@@ -169,6 +174,11 @@ struct ApartmentCleanerOptions {
   // failures and try again from where the backups left the body, at most this often per run.
   int fresh_starts = 1;
   double exploration_reach = 0.5;  // [m]
+  // ... and, when above 0, only where the body could pass into the unknown floor
+  // (ExplorationGoalOptions::min_opening). Off: the drives to gaps in seen walls clean floor near
+  // walls and furniture on the way (min-warping, 20 seeds, 0.33: apartment_a 94.0 -> 93.5 %,
+  // no time saved; with perfect localisation 5-10 % less time, docs/RESULTS.md session 21).
+  double exploration_opening = 0.0;  // [m]
   // When no part is worth it, sweep up what the parts left (PlanLeftoverSweep: along walls and
   // furniture, corners, narrow passages) before going home; at most max_sweeps sweeps per run.
   bool sweeps = true;
@@ -315,7 +325,9 @@ struct ApartmentCleanerOptions {
     v("max_explorations", max_explorations, 0, 100000, "drives to the edge of the known-free floor when nothing is worth a part (30)");
     v("fresh_starts", fresh_starts, 0, 1000, "times per run the failures are forgotten when nothing is left to try (1)");
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
+    v("exploration_opening", exploration_opening, 0.0, 2.0, "... and, above 0, that unknown floor not in a gap narrower than this between cells seen occupied, so that the body could pass into it [m] (0: off, any unknown cell counts, a gap in a seen wall too; 0.33: the body's diameter)");
     v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (20)");
+    v("return_retraces", return_retraces, 0, 30, "retraces of the way it came (0.5, 1, 2, ... m) before the trail home when no way home can be planned (7: up to 32 m; before session 21: 3)");
     v("escape_distance", escape_distance, 0.0, 1.0, "a way home bumping before this is wedged: Escape() [m] (0.3)");
     v("escape_run", escape_run, 0.01, 2.0, "a wedged body is out after a drive this long without a bump [m] (0.4)");
     v("escape_tries", escape_tries, 1, 1000, "headings a wedged body tries, each driven until a bump or escape_run (150)");
