@@ -43,6 +43,8 @@ std::optional<Eigen::Vector2d> ChooseExplorationGoal(const occupancy::OccupancyG
       const bool seen_before = std::any_of(earlier.begin(), earlier.end(),
                                            [&](const Eigen::Vector2d& e) { return (e - p).norm() < o.reach; });
       if (seen_before) continue;
+      // Unknown floor within reach in one of 8 directions, with nothing seen occupied before it:
+      // unknown cells behind a wall (outside the apartment, inside furniture) open up nothing.
       bool frontier = false;
       for (int k = 0; k < 8 && !frontier; ++k) {
         const Eigen::Vector2d dir(std::cos(k * kPi / 4), std::sin(k * kPi / 4));
