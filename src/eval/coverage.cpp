@@ -3,6 +3,8 @@
 #include <cassert>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 
 #include "meander/core/angles.hpp"
 #include <vector>
@@ -77,6 +79,50 @@ std::vector<uint8_t> ReachableCentres(const occupancy::GridGeometry& g, const st
     }
   }
   return reached;
+}
+
+// The plan's dominant wall direction modulo 90 degrees [rad, in [0, pi/2)]: rooms are mostly
+// rectangles, whatever the map's rotation. The distance field's gradient beside walls (clearance
+// 0.1 ... 0.6 m) votes in 1-degree bins of 4θ (so that θ and θ + 90° agree); the peak is then
+// refined by a mean shift. nullopt without a clear peak
+// (a quarter of the votes at least).
+std::optional<double> DominantWallDirection(const occupancy::GridGeometry& g,
+                                            const std::function<double(int, int)>& clearance) {
+  constexpr int kBins = 90;
+  std::vector<double> votes(kBins, 0.0);
+  std::vector<double> angles;  // gradient directions of the voting cells, modulo 90 degrees
+  for (int r = 1; r + 1 < g.height; ++r)
+    for (int c = 1; c + 1 < g.width; ++c) {
+      const double cl = clearance(c, r);
+      if (cl < 0.1 || cl > 0.6) continue;
+      const Eigen::Vector2d grad(clearance(c + 1, r) - clearance(c - 1, r), clearance(c, r + 1) - clearance(c, r - 1));
+      if (grad.norm() < 1.5 * g.resolution) continue;  // a ridge between two walls, not beside one
+      double a = std::fmod(std::atan2(grad.y(), grad.x()), 0.5 * kPi);
+      if (a < 0) a += 0.5 * kPi;
+      angles.push_back(a);
+      votes[std::min(kBins - 1, int(a / (0.5 * kPi) * kBins))] += 1.0;
+    }
+  if (angles.empty()) return std::nullopt;
+  int peak = 0;
+  double peak_votes = -1.0;
+  for (int b = 0; b < kBins; ++b) {
+    const double v = votes[(b + kBins - 1) % kBins] + votes[b] + votes[(b + 1) % kBins];
+    if (v > peak_votes) peak_votes = v, peak = b;
+  }
+  if (peak_votes < 0.25 * double(angles.size())) return std::nullopt;
+  // Mean shift from the peak's bin with a shrinking window: the votes of a straight wall in the
+  // map's axes are exact, those of corners and ragged walls spread over a few degrees.
+  double axis = (peak + 0.5) * (0.5 * kPi) / kBins;
+  for (const double window_deg : {3.0, 2.0, 1.0, 0.5, 0.5}) {
+    double sx = 0.0, sy = 0.0;
+    for (const double a : angles)
+      if (std::abs(AngleDiff(4.0 * a, 4.0 * axis)) <= 4.0 * DegToRad(window_deg))
+        sx += std::cos(4.0 * a), sy += std::sin(4.0 * a);
+    if (sx == 0.0 && sy == 0.0) break;
+    axis = 0.25 * std::atan2(sy, sx);
+  }
+  if (axis < 0) axis += 0.5 * kPi;
+  return axis;
 }
 
 }  // namespace
@@ -191,38 +237,87 @@ std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOpti
   for (size_t i = 0; i < g.size(); ++i)
     if (label[i] == best) centroid += g.CellCenter(i);
   centroid /= double(sizes[best]);
-  // The wall's normal from the clearance gradient; the dock faces along the wall (wall on the left).
+  // The dock faces along the wall, the wall on its left. The clearance gradient says which side
+  // the wall is on, but not its direction well enough: central differences of a distance field
+  // beside a ragged scanned wall (ROS maps) or a door jamb point up to 20 degrees off it, and
+  // the first lane, which starts along the dock's heading, then runs into the wall or away from
+  // it (tidybot_home, session 22: 16 degrees, every part of the run tilted). Along a straight
+  // wall the clearance stays the same, so the heading is the direction in which it changes least
+  // over kAlong either side.
   auto cl_at = [&](int cc, int rr) { return g.Contains(cc, rr) ? clearance(cc, rr) : 0.0; };
-  auto heading_at = [&](int c, int r) {
+  auto cl_interp = [&](const Eigen::Vector2d& q) {  // bilinear between cell centres
+    const double fx = (q.x() - g.origin_x) / g.resolution - 0.5, fy = (q.y() - g.origin_y) / g.resolution - 0.5;
+    const int c0 = int(std::floor(fx)), r0 = int(std::floor(fy));
+    const double tx = fx - c0, ty = fy - r0;
+    return (1 - ty) * ((1 - tx) * cl_at(c0, r0) + tx * cl_at(c0 + 1, r0)) +
+           ty * ((1 - tx) * cl_at(c0, r0 + 1) + tx * cl_at(c0 + 1, r0 + 1));
+  };
+  constexpr double kAlong = 0.4;  // [m]
+  const double kSnap = DegToRad(10.0);
+  const std::optional<double> axis = DominantWallDirection(g, clearance);
+  struct WallFit {
+    double heading = 0.0;
+    double deviation = 0.0;  // range of the clearance within kAlong along the heading [m]
+  };
+  auto fit_wall = [&](int c, int r) {
     Eigen::Vector2d grad(cl_at(c + 1, r) - cl_at(c - 1, r), cl_at(c, r + 1) - cl_at(c, r - 1));
     if (grad.norm() < 1e-9) grad = Eigen::Vector2d(1.0, 0.0);
-    grad.normalize();  // points away from the wall
-    return std::atan2(grad.x(), -grad.y());  // grad rotated by +90 degrees
+    const Eigen::Vector2d p = g.CellCenter(c, r);
+    const double here = clearance(c, r);
+    const int samples = std::max(2, int(std::ceil(kAlong / g.resolution)));
+    // The spread of the clearance along a direction: its variance (the direction that changes it
+    // least; beside a ragged wall, one a cell in and out, the least squares' difference from the
+    // dock's own clearance preferred a direction 6 degrees toward the wall) and its range.
+    auto change = [&](double a, double* range) {
+      const Eigen::Vector2d u(std::cos(a), std::sin(a));
+      double sum = here, sum2 = here * here, lo = here, hi = here;
+      for (int k = 1; k <= samples; ++k)
+        for (const double s : {-1.0, 1.0}) {
+          const double d = cl_interp(p + s * (kAlong * k / samples) * u);
+          sum += d;
+          sum2 += d * d;
+          lo = std::min(lo, d);
+          hi = std::max(hi, d);
+        }
+      if (range) *range = hi - lo;
+      const double n = 2 * samples + 1;
+      return sum2 / n - (sum / n) * (sum / n);
+    };
+    // Directions modulo pi: 1 degree steps, then 0.1 degree steps round the best. Ties keep the
+    // first, so that the result is deterministic.
+    double best = 0.0, best_change = 1e300;
+    for (int k = 0; k < 180; ++k)
+      if (const double a = DegToRad(k), ch = change(a, nullptr); ch < best_change) best_change = ch, best = a;
+    const double coarse = best;
+    for (int k = -10; k <= 10; ++k)
+      if (const double a = coarse + DegToRad(0.1 * k), ch = change(a, nullptr); ch < best_change)
+        best_change = ch, best = a;
+    // A local fit beside a ragged scanned wall is a few degrees off (tidybot_home: 6); the
+    // plan's dominant direction is not, and a wall within kSnap of it is taken to follow it.
+    if (axis) {
+      const double k = std::round((best - *axis) / (0.5 * kPi));
+      const double snapped = *axis + k * 0.5 * kPi;
+      if (std::abs(best - snapped) <= kSnap) best = snapped;
+    }
+    WallFit fit;
+    change(best, &fit.deviation);
+    // The wall on the left: the left normal points against the gradient (away from the wall).
+    const Eigen::Vector2d left(-std::sin(best), std::cos(best));
+    fit.heading = left.dot(grad) > 0.0 ? best + kPi : best;
+    return fit;
   };
   // Beside a wall: clearance within a cell of the body plus the gap. Beside a straight one: the
-  // same clearance kStraight ahead and behind along the heading, so that the side beams see a
-  // wall there and the edge pass can start from it. The nearest obstacle of a cell by a door
-  // jamb's end is the end itself; a dock there (HouseExpo 1f99..., hrl_house, session 16) faced
-  // round the jamb, and the edge pass found no wall beside the dock and never ran.
-  constexpr double kStraight = 0.3;  // [m]
+  // clearance stays within a cell (a ragged scanned wall) of its value kAlong ahead and behind,
+  // so that the side beams see a wall there and the edge pass can start from it. The nearest
+  // obstacle of a cell by a door jamb's end is the end itself; a dock there (HouseExpo 1f99...,
+  // hrl_house, session 16; tidybot_home, session 22) faced round the jamb, and the edge pass
+  // found no wall beside the dock and never ran.
   const double target = o.robot_radius + wall_gap;
   auto beside_wall = [&](int c, int r) {
     const double cl = clearance(c, r);
     return cl >= target && cl <= target + g.resolution;
   };
-  auto beside_straight_wall = [&](int c, int r) {
-    const double h = heading_at(c, r);
-    const Eigen::Vector2d p = g.CellCenter(c, r), u(std::cos(h), std::sin(h));
-    for (const double s : {-kStraight, kStraight}) {
-      int qc = 0, qr = 0;
-      const Eigen::Vector2d q = p + s * u;
-      g.CellOf(q.x(), q.y(), &qc, &qr);
-      if (!g.Contains(qc, qr)) return false;
-      const double cl = clearance(qc, qr);
-      if (cl < target - g.resolution || cl > target + 2 * g.resolution) return false;
-    }
-    return true;
-  };
+  auto beside_straight_wall = [&](int c, int r) { return fit_wall(c, r).deviation <= g.resolution + 1e-9; };
   size_t pick = g.size();
   for (const bool straight : {true, false}) {
     double pick_d = 1e300;
@@ -248,7 +343,7 @@ std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOpti
   }
   const int c = int(pick % size_t(g.width)), r = int(pick / size_t(g.width));
   const Eigen::Vector2d p = g.CellCenter(c, r);
-  return Pose2(p.x(), p.y(), WrapAngle(heading_at(c, r)));
+  return Pose2(p.x(), p.y(), WrapAngle(fit_wall(c, r).heading));
 }
 
 }  // namespace meander::eval

@@ -152,5 +152,47 @@ TEST(Coverage, AChosenDockStandsBesideAStraightWallNotByADoorJambsEnd) {
   EXPECT_NEAR(r60, r90 / std::sin(kPi / 3), 0.03) << "dock " << dock->x << ", " << dock->y << ", " << dock->theta;
 }
 
+// The dock faces along the wall beside it, in a room drawn at 20 degrees on the grid (a scanned
+// map is rarely in the grid's axes): the clearance gradient alone pointed up to 20 degrees off
+// such walls, and the first lane, along the dock's heading, ran into the wall or away from it.
+TEST(Coverage, AChosenDockFacesAlongItsWallInARotatedRoom) {
+  world::FloorPlan plan = world::MakeEmptyPlan(world::GridGeometry{180, 180, 0.05, -1.0, -1.0},
+                                               world::CellClass::kOccupied);
+  const double a = DegToRad(20.0);
+  const Eigen::Vector2d u(std::cos(a), std::sin(a)), v(-std::sin(a), std::cos(a)), o(2.5, 0.2);
+  world::SetCellsInPolygon(plan, {o, o + 5.0 * u, o + 5.0 * u + 3.5 * v, o + 3.5 * v}, world::CellClass::kFree);
+  world::RebuildSpans(plan);
+  const std::optional<Pose2> dock = ChooseDock(plan, CoverageOptions{});
+  ASSERT_TRUE(dock.has_value());
+  const double along = std::fmod(std::abs(AngleDiff(dock->theta, a)), 0.5 * kPi);
+  EXPECT_LT(std::min(along, 0.5 * kPi - along), DegToRad(1.0)) << "heading " << RadToDeg(dock->theta) << " deg";
+  // The wall is on the left: the 90 degree beam sees it at the body's radius plus the gap.
+  const RangeScan scan = world::ExpectedRanges(plan, *dock, world::RangeSensorOptions{});
+  for (const RangeReading& r : scan.readings)
+    if (std::abs(AngleDiff(r.bearing, kPi / 2)) < 0.01) {
+      EXPECT_TRUE(r.hit);
+      EXPECT_NEAR(r.range, CoverageOptions{}.robot_radius + 0.05, 0.05);
+    }
+}
+
+// Beside a ragged wall in the grid's axes (a scan: its face one cell in and out), the dock faces
+// exactly along the axis: the plan's walls mostly run that way, and a local fit alone leaned 6
+// degrees toward the cells that stick out (tidybot_home).
+TEST(Coverage, AChosenDockBesideARaggedWallFollowsThePlansAxes) {
+  world::FloorPlan plan = world::MakeRectangleRoom(4.0, 3.0, 2.5, 0.05);
+  // The south wall, nearest the room's centre with the north one, sticks out a cell at most
+  // places east of x = 2 and at few west of it, as tidybot_home's wall beside its dock does.
+  for (int k = 0; k < 40; ++k)
+    if (k < 20 ? k % 5 == 0 : k % 3 != 0)
+      world::SetCellsInRect(plan, {1.0 + 0.05 * k, 0.0}, {1.05 + 0.05 * k, 0.05}, world::CellClass::kOccupied);
+  world::SetCellsInRect(plan, {0.0, 2.95}, {4.0, 3.0}, world::CellClass::kOccupied);  // the north one farther
+  world::RebuildSpans(plan);
+  const std::optional<Pose2> dock = ChooseDock(plan, CoverageOptions{});
+  ASSERT_TRUE(dock.has_value());
+  EXPECT_LT(dock->y, 0.5) << "dock " << dock->x << ", " << dock->y;
+  const double along = std::fmod(std::abs(dock->theta), 0.5 * kPi);
+  EXPECT_LT(std::min(along, 0.5 * kPi - along), DegToRad(0.2)) << "heading " << RadToDeg(dock->theta) << " deg";
+}
+
 }  // namespace
 }  // namespace meander::eval
