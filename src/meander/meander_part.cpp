@@ -137,6 +137,7 @@ void MeanderPart::StartLane(const control::Lane& line) {
   since_range_ = 0;
   lane_travel_ = 0.0;
   wall_bend_.Reset();
+  wall_unseen_ = 0.0;
   lane_limit_ = LaneLimit();
   CaptureNode(PreviousLane().has_value());
 }
@@ -186,6 +187,15 @@ RangeScan MeanderPart::WallSideBeams(const RangeScan& scan) const {
   return out;
 }
 
+bool MeanderPart::SeesWall(const RangeScan& scan, const Pose2& est) const {
+  for (const RangeReading& r : WallSideBeams(scan).readings) {
+    if (!r.hit) continue;
+    const double expected = localization::ExpectedRange(est, r.bearing, wall_, filter_.options().range_max);
+    if (std::abs(r.range - expected) <= options_.wall_lost_gate) return true;
+  }
+  return false;
+}
+
 bool MeanderPart::AheadCleaned(const Pose2& est) const {
   if (!spec_.cleaned_share) return false;
   if (progress_.lane == 0 && line_.Along(est.position()) < spec_.first_lane_cleaned_skip) return false;
@@ -208,9 +218,19 @@ bool MeanderPart::DriveLane() {
     FinishLane();
     return false;
   }
-  if (FrontClearance(robot_.ReadRanges()) < options_.front_stop || line_.Along(est.position()) > lane_limit_ + tolerance) {
+  const RangeScan scan = robot_.ReadRanges();
+  if (FrontClearance(scan) < options_.front_stop || line_.Along(est.position()) > lane_limit_ + tolerance) {
     FinishLane();
     return false;
+  }
+  const bool wall_lane = progress_.lane == 0 && spec_.guide == FirstLaneGuide::kWall;
+  if (wall_lane && options_.wall_lost_distance > 0.0) {
+    if (SeesWall(scan, est)) wall_unseen_ = 0.0;
+    if (wall_unseen_ > options_.wall_lost_distance && progress_.lane_nodes >= 2) {
+      // Past the wall's end: the rest of the lane would run on odometry alone.
+      FinishLane();
+      return false;
+    }
   }
   const WheelOdometry odo = Move(steering_.FollowLane(line_, est, robot_.CycleTime()), KOdo());
   if (robot_.Bumped()) {
@@ -220,6 +240,7 @@ bool MeanderPart::DriveLane() {
   const double travel = std::abs(0.5 * (odo.ds_left + odo.ds_right));
   since_node_ += travel;
   lane_travel_ += travel;
+  wall_unseen_ += travel;
   if (options_.corrections && progress_.lane == 0 && spec_.guide == FirstLaneGuide::kWall &&
       ++since_range_ >= filter_.options().range_correction_interval) {
     since_range_ = 0;

@@ -12,6 +12,7 @@
 #include "meander/occupancy/sight_line.hpp"
 #include "meander/planner/backing_out.hpp"
 #include "meander/planner/edge_band.hpp"
+#include "meander/planner/uncleaned_slivers.hpp"
 #include "meander/planner/footprint_checker.hpp"
 #include "meander/planner/map_likelihood_field.hpp"
 #include "meander/planner/part_ranking.hpp"
@@ -71,6 +72,7 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
   config_.part.wall_bend_limit = config.cleaner.wall_bend_limit;
+  config_.part.wall_lost_distance = config.cleaner.wall_lost_distance;
   time_limit_ = config.cleaner.max_sim_time;
   if (config.cleaner.calibrate_wheels) filter_.EnableWheelCalibration(config.wheel_calibration);
   // Sweeps and the way back are followed closely (they hug walls, lead between chair legs).
@@ -793,6 +795,12 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
       deferred = EdgePassBand(grid, config_.cleaner.edge_defer_band);
       view.deferred = &deferred;
     }
+    if (config_.cleaner.min_uncleaned_width > 0.0) {
+      const std::vector<uint8_t> slivers = UncleanedSlivers(grid, *cleaned_, config_.cleaner.min_uncleaned_width);
+      if (deferred.empty()) deferred.assign(slivers.size(), 0);
+      for (size_t i = 0; i < slivers.size(); ++i) deferred[i] |= slivers[i];
+      view.deferred = &deferred;
+    }
     std::vector<PartCandidate> cands = generator.Generate(view);
     // The starts of candidates worth a part that are not dropped for good (tried from here or
     // not): while one is left that backing out could bring within reach, the robot backs out.
@@ -1020,6 +1028,19 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     if (!arrived && bumped_ && transit_length_ - before < config_.cleaner.escape_distance) Escape(on_cycle);
     return arrived;
   };
+  // Attempts that end where they began (within kNoProgress) in a row: the body is caged (between
+  // the legs of a chair a sweep led it under, 5 mm to spare each side: studio, perfect
+  // localisation, seed 7, session 22), and every further attempt is another 150 escape tries,
+  // 13 simulated minutes, at the same place: 14 of them spent 3 hours there.
+  constexpr double kNoProgress = 0.1;  // [m]
+  int stuck_attempts = 0;
+  Eigen::Vector2d attempt_start = filter_.Estimate().position();
+  auto progressed = [&] {
+    const Eigen::Vector2d here = filter_.Estimate().position();
+    stuck_attempts = (here - attempt_start).norm() < kNoProgress ? stuck_attempts + 1 : 0;
+    attempt_start = here;
+    return stuck_attempts < config_.cleaner.return_stuck_attempts;
+  };
   for (int attempt = 0; attempt < config_.cleaner.return_attempts && !there && !OutOfTime(); ++attempt) {
     if (bumped_) BackOff(on_cycle);
     // A planned path on the belief, around what the way home has bumped into so far ...
@@ -1028,6 +1049,7 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     const TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
     if (plan.ok()) {
       there = drive_home(plan.path);
+      if (!there && !progressed()) break;
       continue;
     }
     // ... or, when the belief walls the robot in (scans at drifted estimates), its own trail,
@@ -1046,6 +1068,7 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     const std::vector<Eigen::Vector2d> trail = TrailHome();
     if (trail.size() < 2) break;
     there = drive_home(trail);
+    if (!there && !progressed()) break;
   }
   return there;
 }

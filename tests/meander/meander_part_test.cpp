@@ -289,5 +289,48 @@ TEST(MeanderPart, AFirstLaneAlongAWallEndsWhereTheWallBends) {
   EXPECT_LT(turned[0.3], 0.6);  // with: the lane ends where the pillar bends away
 }
 
+// The wall the first lane follows ends: the room's south wall exists only up to x = 2 m, and the
+// side beams see nothing beyond (an opening as wide as the room). Past the end the lane would run
+// on odometry alone (hrl_house: 5 m of it, curving 0.8 rad with the wheels' systematic error).
+class WallEndRobot : public FakeRobot {
+ public:
+  WallEndRobot() : FakeRobot(6.0, 4.0, {0.3, 0.2, 0.0}) {}
+  RangeScan ReadRanges() override {
+    RangeScan s = FakeRobot::ReadRanges();
+    for (RangeReading& r : s.readings) {
+      const double a = pose().theta + r.bearing;
+      const double x = pose().x + r.range * std::cos(a), y = pose().y + r.range * std::sin(a);
+      if (std::abs(y) < 1e-6 && x > 2.0) {
+        r.range = 1.0;
+        r.hit = false;
+      }
+    }
+    return s;
+  }
+};
+
+TEST(MeanderPart, AFirstLaneAlongAWallEndsAMetrePastTheWallsEnd) {
+  std::map<double, double> end_x;  // wall_lost_distance -> x where lane 0 ended [m]
+  for (const double lost : {0.0, 1.0}) {
+    WallEndRobot robot;
+    localization::ParticleFilter filter(localization::ParticleFilterOptions{}, RobotGeometry{}, robot.pose(), Rng(1));
+    topomap::TopoMetricMap map;
+    topomap::LandmarkSelector landmarks;
+    MeanderPartOptions o;
+    o.max_lanes = 1;
+    o.max_snapshots = 60;
+    o.wall_lost_distance = lost;
+    PartSpec spec;
+    spec.wall_side = Side::kRight;
+    spec.max_lane_length = 5.0;
+    MeanderPart part(o, {}, RobotGeometry{}, spec, robot, filter, map, landmarks, robot);
+    while (part.Step() && part.progress().lanes_done == 0) {}
+    end_x[lost] = robot.pose().x;
+  }
+  EXPECT_GT(end_x[0.0], 4.5);  // off: on to the lane's length
+  EXPECT_GT(end_x[1.0], 2.8);  // doors (up to 0.9 m) are crossed ...
+  EXPECT_LT(end_x[1.0], 3.3);  // ... a metre past the end, the lane ends
+}
+
 }  // namespace
 }  // namespace meander::meander

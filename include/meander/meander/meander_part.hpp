@@ -127,6 +127,9 @@ class MeanderPart {
   void ProcessPending(bool flush);
   double FrontClearance(const RangeScan& scan) const;
   RangeScan WallSideBeams(const RangeScan& scan) const;
+  // kWall guide: whether a wall-side beam of `scan` sees the followed wall where the estimate
+  // expects it (MeanderPartOptions::wall_lost_gate).
+  bool SeesWall(const RangeScan& scan, const Pose2& est) const;
   double LaneLimit() const;  // along-lane limit of the current lane [m]
   double KOdo() const;
 
@@ -160,6 +163,7 @@ class MeanderPart {
   int since_range_ = 0;                // predictions since the last range correction
   double lane_travel_ = 0.0;           // [m] centre travel on the current lane
   WallBendDetector wall_bend_;         // kWall guide: whether the followed wall bends
+  double wall_unseen_ = 0.0;           // [m] kWall guide: lane travel since a side beam last saw the wall
   std::vector<PendingCorrection> pending_;
 };
 

@@ -61,6 +61,9 @@ struct ApartmentCleanerOptions {
   // paper's part): apartments have docks and wall candidates beside islands, pillars and round
   // furniture, whose walls a straight-wall correction would follow round.
   double wall_bend_limit = 0.3;
+  // [m] a first lane along a wall ends after this much travel without the side beams seeing the
+  // wall (MeanderPartOptions::wall_lost_distance, off in the paper's part).
+  double wall_lost_distance = 1.0;
   double port_width = 0.3;            // [m] suction port for the belief of what was cleaned (DESIGN.md §5)
   double belief_extent = 25.0;        // [m] the belief maps cover +-this around the dock
   double belief_resolution = 0.05;    // [m] 2-D planning grid
@@ -145,6 +148,9 @@ struct ApartmentCleanerOptions {
   // Planned paths or trails home, each after a bump (8 left 3 of 15 noisy runs short of the dock
   // after the edge pass had brought them among table legs: measured, docs/RESULTS.md session 5).
   int return_attempts = 20;
+  // The way home gives up after this many attempts in a row that end within 0.1 m of where they
+  // began (a caged body: each attempt is an escape of escape_tries headings).
+  int return_stuck_attempts = 5;
   // When no way home can be planned, first the way the body came, 0.5, 1, 2, ... m, this many
   // times (each a planning attempt again), then the trail home (measured: family apartment,
   // perfect localisation, seed 5: in a pocket behind a chair and under a desk, three retraces of
@@ -289,6 +295,10 @@ struct ApartmentCleanerOptions {
   // 4-9 points lower, coverage up to 1 point lower with perfect localisation and 3-10 points
   // lower with the noise model, where the floor left to the pass is lost with the pass.
   double edge_defer_band = 0.0;
+  // [m] uncleaned floor of the robot's cleaned map in strips narrower than this is no part's
+  // gain (UncleanedSlivers): the lines the estimate's few centimetres leave between lanes and
+  // parts, which the port really swept. 0: all counts.
+  double min_uncleaned_width = 0.0;
 
   template <class V>
   void Visit(V& v) {
@@ -298,6 +308,7 @@ struct ApartmentCleanerOptions {
     v("front_stop", front_stop, 0.0, 2.0, "lanes end this close to the obstacle ahead in a clean run [m] (0.05; §8.3's part: 0.3)");
     v("wall_clearance", wall_clearance, 0.0, 0.5, "body clearance of lanes along walls and of closer last lanes [m] (0.03; 0 = the paper's part)");
     v("part_lanes", part_lanes, 1, 100000, "max lanes per part in a clean run (100; §8.2: 14)");
+    v("wall_lost_distance", wall_lost_distance, 0.0, 100.0, "a first lane along a wall ends after this much travel without the side beams seeing the wall in a clean run [m] (1; 0: off, as in the paper's part)");
     v("wall_bend_limit", wall_bend_limit, 0.0, 3.2, "a first lane along a wall ends where its range corrections turn the estimate by more than this within part.wall_bend_window in a clean run [rad] (0.3; 0: off, as in the paper's part)");
     v("port_width", port_width, 0.05, 2.0, "suction port width for the belief of what was cleaned [m] (DESIGN.md §5: 0.3)");
     v("belief_extent", belief_extent, 2.0, 500.0, "belief maps cover +- this around the dock [m] (25)");
@@ -327,6 +338,7 @@ struct ApartmentCleanerOptions {
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
     v("exploration_opening", exploration_opening, 0.0, 2.0, "... and, above 0, that unknown floor not in a gap narrower than this between cells seen occupied, so that the body could pass into it [m] (0: off, any unknown cell counts, a gap in a seen wall too; 0.33: the body's diameter)");
     v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (20)");
+    v("return_stuck_attempts", return_stuck_attempts, 1, 1000, "the way home gives up after this many attempts in a row that end within 0.1 m of where they began (5)");
     v("return_retraces", return_retraces, 0, 30, "retraces of the way it came (0.5, 1, 2, ... m) before the trail home when no way home can be planned (7: up to 32 m; before session 21: 3)");
     v("escape_distance", escape_distance, 0.0, 1.0, "a way home bumping before this is wedged: Escape() [m] (0.3)");
     v("escape_run", escape_run, 0.01, 2.0, "a wedged body is out after a drive this long without a bump [m] (0.4)");
@@ -369,6 +381,7 @@ struct ApartmentCleanerOptions {
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
     v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that mean the edge pass is wedged (6)");
     v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0: counted, the default; 0.25 repeats less, misses more)");
+    v("min_uncleaned_width", min_uncleaned_width, 0.0, 2.0, "uncleaned floor in strips narrower than this is no part's gain [m] (0: all counts)");
     v("edge_map_updates", edge_map_updates, "the edge pass writes its range scans into the occupancy map (on)");
     v("edge_homing", edge_homing, "homing corrections on the edge pass (off: only measured, for the lost test and the relocalization)");
     v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.4)");

@@ -83,8 +83,9 @@ struct PlanningView {
   const FootprintChecker* checker = nullptr;            // over *belief, the robot's radius
   const occupancy::PortCoverage* cleaned = nullptr;     // port at the estimated poses
   std::vector<PlannerPart> parts;                       // the parts done so far
-  // Cells of *belief's grid left to a later stage (non-zero: the band along obstacles that the
-  // edge pass will clean): no gain for a part. nullptr: none.
+  // Cells of *belief's grid that are no part's gain (non-zero): left to a later stage (the band
+  // along obstacles that the edge pass will clean) or too narrow to count (UncleanedSlivers).
+  // nullptr: none.
   const std::vector<uint8_t>* deferred = nullptr;
   // How a part's lane ends at floor already cleaned (meander::MeanderPartOptions::cleaned_*): a
   // lane ends where at least `share` of the strip `lookahead` ahead of the body, `strip` wide, is
