@@ -224,9 +224,9 @@ bool MeanderPart::DriveLane() {
     return false;
   }
   const bool wall_lane = progress_.lane == 0 && spec_.guide == FirstLaneGuide::kWall;
-  if (wall_lane && options_.wall_lost_distance > 0.0) {
+  if (wall_lane && spec_.wall_lost_distance > 0.0) {
     if (SeesWall(scan, est)) wall_unseen_ = 0.0;
-    if (wall_unseen_ > options_.wall_lost_distance && progress_.lane_nodes >= 2) {
+    if (wall_unseen_ > spec_.wall_lost_distance && progress_.lane_nodes >= 2) {
       // Past the wall's end: the rest of the lane would run on odometry alone.
       FinishLane();
       return false;

@@ -72,7 +72,6 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
   config_.part.wall_bend_limit = config.cleaner.wall_bend_limit;
-  config_.part.wall_lost_distance = config.cleaner.wall_lost_distance;
   time_limit_ = config.cleaner.max_sim_time;
   if (config.cleaner.calibrate_wheels) filter_.EnableWheelCalibration(config.wheel_calibration);
   // Sweeps and the way back are followed closely (they hug walls, lead between chair legs).
@@ -707,6 +706,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   first.guide = meander::FirstLaneGuide::kWall;
   first.partial_last_lane = true;
   first.wall_clearance = config_.cleaner.wall_clearance;
+  first.wall_lost_distance = config_.cleaner.wall_lost_distance;
   RunPart(first, on_cycle, PartRecord{}, 0);
 
   const TransitPlanner transit(config_.transit);

@@ -319,8 +319,8 @@ TEST(MeanderPart, AFirstLaneAlongAWallEndsAMetrePastTheWallsEnd) {
     MeanderPartOptions o;
     o.max_lanes = 1;
     o.max_snapshots = 60;
-    o.wall_lost_distance = lost;
     PartSpec spec;
+    spec.wall_lost_distance = lost;
     spec.wall_side = Side::kRight;
     spec.max_lane_length = 5.0;
     MeanderPart part(o, {}, RobotGeometry{}, spec, robot, filter, map, landmarks, robot);

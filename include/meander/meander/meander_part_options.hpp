@@ -32,13 +32,8 @@ struct MeanderPartOptions {
   // have straight walls); clean runs set cleaner.wall_bend_limit (0.3).
   double wall_bend_limit = 0.0;   // [rad]
   double wall_bend_window = 0.5;  // [m]
-  // A first lane along a wall ends after this much travel in which no wall-side beam saw the wall
-  // within wall_lost_gate of where the estimate expects it: past the wall's end the lane runs on
-  // odometry alone, whose systematic error (η = ∓0.025) curves it by about 0.16 rad a metre, and
-  // every later lane of the part follows it (hrl_house, session 22: a 2.5 m wall, then 5 m of a
-  // first lane curving 0.8 rad away, the estimate lost from the run's first minute). Doors
-  // (0.7-0.9 m) are crossed. 0: off, the paper's part; clean runs set cleaner.wall_lost_distance (1).
-  double wall_lost_distance = 0.0;  // [m]
+  // PartSpec::wall_lost_distance: a wall-side beam sees the followed wall when its reading is
+  // within this of the distance the estimate expects.
   double wall_lost_gate = 0.15;     // [m]
 
   template <class V>
@@ -59,8 +54,7 @@ struct MeanderPartOptions {
     v("min_partial_shift", min_partial_shift, 0.0, 2.0, "whole-apartment runs: shortest step to a closer last lane beside an obstacle [m] (0.08)");
     v("wall_bend_limit", wall_bend_limit, 0.0, 3.2, "a first lane along a wall ends where its range corrections turn the estimate by more than this within wall_bend_window [rad] (0: off, the paper's part; clean runs: cleaner.wall_bend_limit)");
     v("wall_bend_window", wall_bend_window, 0.05, 10.0, "... of lane travel [m] (0.5)");
-    v("wall_lost_distance", wall_lost_distance, 0.0, 100.0, "a first lane along a wall ends after this much travel without the side beams seeing the wall [m] (0: off, the paper's part; clean runs: cleaner.wall_lost_distance)");
-    v("wall_lost_gate", wall_lost_gate, 0.01, 1.0, "... a beam sees the wall when its reading is this near the distance expected [m] (0.15)");
+    v("wall_lost_gate", wall_lost_gate, 0.01, 1.0, "whole-apartment runs: a side beam sees the wall the first lane follows when its reading is this near the distance expected [m] (0.15)");
     v("cleaned_stop_share", cleaned_stop_share, 0.0, 1.0, "whole-apartment runs: a lane ends when this share of the strip ahead is cleaned (0.8)");
   }
 };

@@ -68,6 +68,14 @@ struct PartSpec {
   // closer last lane keeps this from the obstacle beside it (whole-apartment runs). 0: the paper's
   // part, lane 0 where it starts, further lanes side_clearance from obstacles.
   double wall_clearance = 0.0;
+  // [m] > 0: a kWall first lane ends after this much travel in which no wall-side beam saw the
+  // wall (within MeanderPartOptions::wall_lost_gate of where the estimate expects it): past the
+  // wall's end the lane would run on odometry alone, whose systematic error (η = ∓0.025) curves it
+  // by about 0.16 rad a metre before the wheel scale is learned, and every later lane of the part
+  // follows it (hrl_house, session 22: a 2.5 m wall beside the dock, then 5 m of first lane
+  // curving 0.8 rad away, the estimate lost from the run's first minute). Doors (0.7-0.9 m) are
+  // crossed. 0: never (the paper's part, whose walls run the room's length).
+  double wall_lost_distance = 0.0;
   // Whole-apartment runs: called with every map node's range scan, at its capture step and before
   // its homing correction (the cleaner corrects against its own occupancy map there). Empty: none
   // (the paper's part).

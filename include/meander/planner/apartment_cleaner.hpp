@@ -61,8 +61,11 @@ struct ApartmentCleanerOptions {
   // paper's part): apartments have docks and wall candidates beside islands, pillars and round
   // furniture, whose walls a straight-wall correction would follow round.
   double wall_bend_limit = 0.3;
-  // [m] a first lane along a wall ends after this much travel without the side beams seeing the
-  // wall (MeanderPartOptions::wall_lost_distance, off in the paper's part).
+  // [m] the first lane from the dock ends after this much travel without the side beams seeing
+  // the wall it follows (PartSpec::wall_lost_distance). Not for the first lanes of parts along
+  // the belief's walls: their length is the wall's in the belief already, and their "wall" is
+  // often furniture the beams see only at its legs (10 min-warping family runs, session 22: with
+  // them too, 90.3 -> 89.6 %).
   double wall_lost_distance = 1.0;
   double port_width = 0.3;            // [m] suction port for the belief of what was cleaned (DESIGN.md §5)
   double belief_extent = 25.0;        // [m] the belief maps cover +-this around the dock
@@ -308,7 +311,7 @@ struct ApartmentCleanerOptions {
     v("front_stop", front_stop, 0.0, 2.0, "lanes end this close to the obstacle ahead in a clean run [m] (0.05; §8.3's part: 0.3)");
     v("wall_clearance", wall_clearance, 0.0, 0.5, "body clearance of lanes along walls and of closer last lanes [m] (0.03; 0 = the paper's part)");
     v("part_lanes", part_lanes, 1, 100000, "max lanes per part in a clean run (100; §8.2: 14)");
-    v("wall_lost_distance", wall_lost_distance, 0.0, 100.0, "a first lane along a wall ends after this much travel without the side beams seeing the wall in a clean run [m] (1; 0: off, as in the paper's part)");
+    v("wall_lost_distance", wall_lost_distance, 0.0, 100.0, "the first lane from the dock ends after this much travel without the side beams seeing the wall it follows [m] (1; 0: never, as in the paper's part)");
     v("wall_bend_limit", wall_bend_limit, 0.0, 3.2, "a first lane along a wall ends where its range corrections turn the estimate by more than this within part.wall_bend_window in a clean run [rad] (0.3; 0: off, as in the paper's part)");
     v("port_width", port_width, 0.05, 2.0, "suction port width for the belief of what was cleaned [m] (DESIGN.md §5: 0.3)");
     v("belief_extent", belief_extent, 2.0, 500.0, "belief maps cover +- this around the dock [m] (25)");
