@@ -283,6 +283,7 @@ void RegisterCleanCommand(CLI::App& app) {
           {"first_heading_lost_time_s", loc.first_heading_lost_time_s}}},
         {"wheel_scale", r.wheel_scale},
         {"homing_gated", r.homing_gated},
+        {"homing_outlier", r.homing_outlier},
         {"homing_results",
          {{"calls", r.homing_audit.size()},
           {"valid", homing_audit.valid},
@@ -408,6 +409,7 @@ void RegisterCleanCommand(CLI::App& app) {
     if (homing_audit.full_searches > 0)
       sum << "; " << homing_audit.full_searches << " full searches (place searches, dock view)";
     if (r.homing_gated > 0) sum << "; " << r.homing_gated << " kept out by the filter's compass gate";
+    sum << "; the filter allows for " << Fixed(100 * r.homing_outlier, 1) << " % outliers";
     sum << (clean->homing_csv ? " (homing.csv)\n" : "\n");
     io::WriteFileAtomic(dir + "summary.txt", sum.str());
     std::fputs(sum.str().c_str(), stdout);

@@ -1,5 +1,6 @@
 #include "meander/eval/coverage_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <cmath>
@@ -40,7 +41,8 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
 
   // --- robot side: it knows its start pose (the dock, §3.1) and nothing else of the world ---
   localization::ParticleFilterOptions filter_options = config.filter;
-  if (filter_options.homing_outlier < 0.0) filter_options.homing_outlier = homing->OutlierRate();
+  if (filter_options.homing_outlier < 0.0)
+    filter_options.homing_outlier = std::max(homing->OutlierRate(), config.cleaner.cleaner.homing_outlier_floor);
   localization::ParticleFilter filter(filter_options, config.cleaner.robot, config.dock,
                                       Rng::ForPurpose(seed, "particle_filter"));
   topomap::TopoMetricMap map;
@@ -145,6 +147,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.final_heading_error_rad = AngleDiff(filter.Estimate().theta, robot.true_pose().theta);
   r.wheel_scale = filter.wheel_scale();
   r.homing_gated = filter.homing_gated();
+  r.homing_outlier = filter_options.homing_outlier;
   r.homing_audit = audit.records();
   r.nodes = map.size();
   nlohmann::json nodes = nlohmann::json::array();

@@ -257,5 +257,25 @@ TEST(RunCleaning, AnIslandPassGoesRoundABlockTheEdgePassNeverSaw) {
   EXPECT_TRUE(with.returned_home);
 }
 
+// A clean run takes at least cleaner.homing_outlier_floor of the homing results as outliers,
+// whatever the method: the noise model's own share is 0 (its errors are von Mises), but over many
+// parts a landmark's cloud drifts from where its view was taken. An explicit
+// filter.homing_outlier (0: the paper's eq. 6) is used as given.
+TEST(RunCleaning, TheFilterAllowsForOutliersWithTheNoiseModelToo) {
+  const world::FloorPlan plan = TwoRooms();
+  auto outlier_share = [&](double floor, double explicit_share) {
+    CleaningRunConfig c;
+    c.dock = Pose2(0.25, 0.3, kPi / 2);
+    c.cleaner.cleaner.max_sim_time = 30.0;
+    c.cleaner.cleaner.homing_outlier_floor = floor;
+    c.filter.homing_outlier = explicit_share;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr).homing_outlier;
+  };
+  EXPECT_DOUBLE_EQ(outlier_share(0.05, -1.0), 0.05);
+  EXPECT_DOUBLE_EQ(outlier_share(0.0, -1.0), 0.0);
+  EXPECT_DOUBLE_EQ(outlier_share(0.05, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(outlier_share(0.05, 0.2), 0.2);
+}
+
 }  // namespace
 }  // namespace meander::eval

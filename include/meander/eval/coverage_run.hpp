@@ -67,6 +67,7 @@ struct CleaningRunResult {
   double final_heading_error_rad = 0.0;     // the same for the heading (estimate − truth, wrapped)
   double wheel_scale = 0.0;                 // the differential wheel scale the filter learned (robot side)
   int64_t homing_gated = 0;                 // homing measurements the filter's compass gate kept out
+  double homing_outlier = 0.0;              // ε the filter used: the share of homing results it took as outliers
   bool returned_home = false;
   planner::EdgePassRecord edge_pass;        // robot side: how the edge pass went
   planner::SweepRecord sweeps;              // robot side: how the final sweeps went

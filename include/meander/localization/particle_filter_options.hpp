@@ -23,7 +23,8 @@ struct ParticleFilterOptions {
   // ε of the homing likelihood's outlier mixture (AddHomingLogWeights): the share of homing
   // results taken to be unrelated to the pose. 0: the paper's eq. 6. Negative: the homing
   // method's own rate (HomingMethod::OutlierRate: min-warping 0.05, the noise model 0, whose
-  // errors are von Mises by construction, so eq. 6 is its exact likelihood).
+  // errors are von Mises by construction, so eq. 6 is its exact likelihood; a clean run takes at
+  // least cleaner.homing_outlier_floor, for landmark clouds that drifted).
   double homing_outlier = -1.0;
   // Compass innovation gate [rad] (not in the paper): a homing measurement whose compass differs
   // from the one predicted at the means of the current and the landmark cloud by more than this is
@@ -75,7 +76,7 @@ struct ParticleFilterOptions {
     v("sigma_compass", sigma_compass, 1e-3, 10.0, "compass sigma [rad], kappa = 1/sigma^2 (§5.4: 0.1)");
     v("sigma_range", sigma_range, 1e-4, 1.0, "range reading sigma [m] (§3.4: 0.01)");
     v("range_gate", range_gate, 0.0, 10.0, "a range reading further than this from the one expected at the mean pose is ignored [m] (0.2; 0: none, the paper's filter)");
-    v("homing_outlier", homing_outlier, -1.0, 0.5, "share of homing results taken as outliers, uniform over their angles (-1: the homing method's, min-warping 0.05, noise model 0; 0: the paper's eq. 6)");
+    v("homing_outlier", homing_outlier, -1.0, 0.5, "share of homing results taken as outliers, uniform over their angles (-1: the homing method's, min-warping 0.05, noise model 0, in clean runs at least cleaner.homing_outlier_floor; 0: the paper's eq. 6)");
     v("homing_compass_gate", homing_compass_gate, 0.0, 3.15, "a homing measurement whose compass is further than this from the predicted one is not applied [rad] (0: no gate)");
     v("homing_gate_release", homing_gate_release, 1, 100000, "gated homing measurements in a row after which the next one is applied anyway (20)");
     v("home_vector_min_distance", home_vector_min_distance, 0.0, 10.0, "a landmark nearer than this gives the compass only, not the home vector [m] (0: always both)");

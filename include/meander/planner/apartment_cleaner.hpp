@@ -302,11 +302,20 @@ struct ApartmentCleanerOptions {
   // gain (UncleanedSlivers): the lines the estimate's few centimetres leave between lanes and
   // parts, which the port really swept. 0: all counts.
   double min_uncleaned_width = 0.0;
+  // With filter.homing_outlier -1 (the homing method's share), a clean run takes at least this
+  // share of homing results as unrelated to the pose, whatever the method. The noise model's
+  // errors are von Mises, but over hundreds of parts without loop closure a landmark's cloud
+  // drifts from where its view was taken, and one result against it then contradicts every
+  // particle: with ε = 0 it drags the whole cloud to its edge (hrl_house, noise model, seed 3:
+  // one home angle 3.2 rad off the prediction turned the estimate 0.76 rad, and it stayed lost
+  // for 100 min, 5.4 m off the dock at the end). Min-warping's own share is 0.05 already.
+  double homing_outlier_floor = 0.05;
 
   template <class V>
   void Visit(V& v) {
     v("max_parts", max_parts, 1, 100000, "safety limit on meander parts per run (300)");
     v("max_sim_time", max_sim_time, 1.0, 1e7, "safety limit of simulated time [s] (6 h)");
+    v("homing_outlier_floor", homing_outlier_floor, 0.0, 0.5, "with filter.homing_outlier -1: share of homing results a clean run takes as outliers at least, whatever the method (0.05: a landmark cloud drifted from where its view was taken; the noise model's own share is 0)");
     v("lane_snapshots", lane_snapshots, 2, 100000, "max snapshots per lane in a clean run (200; the §8.2 experiment: 20)");
     v("front_stop", front_stop, 0.0, 2.0, "lanes end this close to the obstacle ahead in a clean run [m] (0.05; §8.3's part: 0.3)");
     v("wall_clearance", wall_clearance, 0.0, 0.5, "body clearance of lanes along walls and of closer last lanes [m] (0.03; 0 = the paper's part)");
