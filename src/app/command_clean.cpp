@@ -293,6 +293,7 @@ void RegisterCleanCommand(CLI::App& app) {
           {"full_searches", homing_audit.full_searches},
           {"full_search_valid", homing_audit.full_search_valid}}},
         {"returned_home", r.returned_home},
+        {"return_end", r.return_end},
         {"edge_pass_m", r.edge_pass.length_m},
         {"edge_pass_end", r.edge_pass.end},
         {"edge_pass_bumps", r.edge_pass.bumps},
@@ -390,7 +391,8 @@ void RegisterCleanCommand(CLI::App& app) {
       sum << "relocalization: " << r.relocalizations.size() << " whole-map searches, " << moved
           << " moved the estimate\n";
     }
-    sum << (r.returned_home ? "returned to the dock by its own estimate" : "did NOT manage to return to the dock")
+    sum << (r.returned_home ? "returned to the dock by its own estimate"
+                            : "did NOT manage to return to the dock (the way home ended: " + r.return_end + ")")
         << "; truly " << Fixed(r.dock_error_m, 3) << " m from it; " << r.collisions << " collisions\n";
     sum << "final estimate: " << Fixed(r.final_position_error_m, 3) << " m and " << Fixed(r.final_heading_error_rad, 3)
         << " rad off the true pose\n";

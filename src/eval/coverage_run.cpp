@@ -139,6 +139,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.sim_time_s = robot.Now();
   r.collisions = robot.collisions();
   r.returned_home = cleaner.returned_home();
+  r.return_end = cleaner.return_end();
   r.edge_pass = cleaner.edge_pass();
   r.sweeps = cleaner.sweeps();
   r.relocalizations = cleaner.relocalization_records();

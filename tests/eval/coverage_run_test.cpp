@@ -62,6 +62,7 @@ TEST(RunCleaning, TwoRoomsThroughAnEightyCentimetreDoorAreBothEntered) {
   EXPECT_EQ(loc.lost_share, 0.0);
   EXPECT_GE(r.parts.size(), 2u);
   EXPECT_TRUE(r.returned_home);
+  EXPECT_EQ(r.return_end, "arrived");
   EXPECT_LT(r.dock_error_m, 0.3);
 
   // The edge pass went round both rooms (through the door and back to the dock) and cleaned the
@@ -275,6 +276,19 @@ TEST(RunCleaning, TheFilterAllowsForOutliersWithTheNoiseModelToo) {
   EXPECT_DOUBLE_EQ(outlier_share(0.0, -1.0), 0.0);
   EXPECT_DOUBLE_EQ(outlier_share(0.05, 0.0), 0.0);
   EXPECT_DOUBLE_EQ(outlier_share(0.05, 0.2), 0.2);
+}
+
+// A run that does not get home says why: here the time for the way home is used up at once.
+TEST(RunCleaning, AWayHomeThatRanOutOfTimeSaysSo) {
+  const world::FloorPlan plan = TwoRooms();
+  CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+  c.cleaner.cleaner.max_sim_time = 120.0;
+  c.cleaner.cleaner.return_time = 0.0;
+  const CleaningRunResult r =
+      RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  EXPECT_FALSE(r.returned_home);
+  EXPECT_EQ(r.return_end, "time");
+  EXPECT_GT(r.dock_error_m, 0.3);
 }
 
 }  // namespace

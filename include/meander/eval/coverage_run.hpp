@@ -69,6 +69,7 @@ struct CleaningRunResult {
   int64_t homing_gated = 0;                 // homing measurements the filter's compass gate kept out
   double homing_outlier = 0.0;              // ε the filter used: the share of homing results it took as outliers
   bool returned_home = false;
+  std::string return_end;                   // how the way home ended (ApartmentCleaner::return_end)
   planner::EdgePassRecord edge_pass;        // robot side: how the edge pass went
   planner::SweepRecord sweeps;              // robot side: how the final sweeps went
   std::vector<planner::RelocalizationRecord> relocalizations;  // robot side: whole-map place searches on the way

@@ -553,6 +553,10 @@ class ApartmentCleaner {
   const std::vector<DecisionRecord>& decisions() const { return decisions_; }
   double transit_length() const { return transit_length_; }  // [m] estimated, transit and return
   bool returned_home() const { return returned_home_; }
+  // How the way home at the end ended: "arrived" (by the estimate), "stuck" (return_stuck_attempts
+  // attempts in a row without progress), "no_path" (no planned path and no trail to follow),
+  // "attempts" (return_attempts used up), "time" (return_time used up); "" before it began.
+  const std::string& return_end() const { return return_end_; }
   int transit_bumps() const { return transit_bumps_; }
   const EdgePassRecord& edge_pass() const { return edge_pass_; }
   const SweepRecord& sweeps() const { return sweeps_; }
@@ -689,6 +693,8 @@ class ApartmentCleaner {
   int absorbed_nodes_ = 0;
   double transit_length_ = 0.0;
   bool returned_home_ = false;
+  std::string return_end_;      // the way home at the end (return_end())
+  std::string dock_drive_end_;  // the last DriveToDock's end, in return_end()'s words
   int transit_bumps_ = 0;
   std::shared_ptr<const localization::LikelihoodField> field_;  // of the occupancy map (map_correction)
   // Sight lines to landmarks (landmark_sight_lines) on the occupancy map's 2-D view, projected
