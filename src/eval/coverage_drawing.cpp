@@ -45,6 +45,21 @@ void ForEachPixelOver(const io::Canvas& canvas, double ppm, const Geometry& g, P
   }
 }
 
+// The last true pose of a run's path, or null for an empty path.
+const Pose2* LastPose(const std::vector<PathStretch>& path) {
+  for (auto it = path.rbegin(); it != path.rend(); ++it)
+    if (!it->poses.empty()) return &it->poses.back();
+  return nullptr;
+}
+
+constexpr io::Rgb kEndTrue{20, 20, 20};
+constexpr io::Rgb kEndEstimate{220, 0, 200};
+
+void DrawBody(io::Canvas& canvas, const Pose2& pose, double radius, io::Rgb colour) {
+  canvas.Circle(pose.position(), radius, colour, 2);
+  canvas.Arrow(pose.position(), pose.theta, 0.25, colour, 2);
+}
+
 }  // namespace
 
 io::Rgb PartColour(int part) {
@@ -88,6 +103,11 @@ io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floo
       canvas.Polyline(pts, PartColour(s.part), 1);
     }
   }
+  // Where the body ended: on the dock after a run that got home, elsewhere when it did not.
+  if (const Pose2* end = LastPose(path)) {
+    DrawBody(canvas, *end, o.robot_radius, kEndTrue);
+    canvas.TextPx(8, 36, "black circle: the robot at the end of its path", kEndTrue, 0.4, 1);
+  }
   if (!o.title.empty()) canvas.TextPx(8, 18, o.title, {20, 20, 20}, 0.5, 1);
   return std::move(pc.canvas);
 }
@@ -117,6 +137,11 @@ io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGr
   std::vector<Eigen::Vector2d> est;
   for (const Pose2& p : estimated_path) est.push_back(p.position());
   if (est.size() >= 2) canvas.Polyline(est, {20, 60, 200}, 1);
+  if (const Pose2* end = LastPose(true_path)) {
+    DrawBody(canvas, *end, o.robot_radius, kEndTrue);
+    if (!estimated_path.empty()) DrawBody(canvas, estimated_path.back(), o.robot_radius, kEndEstimate);
+    canvas.TextPx(8, 36, "circles: the robot at the end (black) and where it believed it was (magenta)", kEndTrue, 0.4, 1);
+  }
   if (!o.title.empty()) canvas.TextPx(8, 18, o.title, {20, 20, 20}, 0.5, 1);
   return std::move(pc.canvas);
 }

@@ -118,6 +118,11 @@ TEST(Coverage, PictureAndCountMapAreWritten) {
   const io::Rgb m = canvas.GetPixel(int(missed_px.x()), int(missed_px.y()));
   EXPECT_EQ(m.r, 255);
   EXPECT_EQ(m.g, 120);
+  // The body at the path's end is drawn as a dark circle of its radius; its centre is left as it was.
+  const Pose2 end = path.back();
+  const Eigen::Vector2d rim_px = canvas.ToPixel(end.position() + Eigen::Vector2d(0.0, 0.165));
+  const io::Rgb rim = canvas.GetPixel(int(std::lround(rim_px.x())), int(std::lround(rim_px.y())));
+  EXPECT_LT(int(rim.r) + rim.g + rim.b, 150) << int(rim.r) << " " << int(rim.g) << " " << int(rim.b);
   const auto dir = std::filesystem::path(MEANDER_BINARY_DIR) / "test_out" / "coverage";
   std::filesystem::remove_all(dir);
   WriteCoverageCountMap(cov, (dir / "coverage.yaml").string());
