@@ -284,6 +284,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"wheel_scale", r.wheel_scale},
         {"homing_gated", r.homing_gated},
         {"homing_outlier", r.homing_outlier},
+        {"homing_releases", r.homing_releases},
         {"homing_results",
          {{"calls", r.homing_audit.size()},
           {"valid", homing_audit.valid},
@@ -412,6 +413,7 @@ void RegisterCleanCommand(CLI::App& app) {
       sum << "; " << homing_audit.full_searches << " full searches (place searches, dock view)";
     if (r.homing_gated > 0) sum << "; " << r.homing_gated << " kept out by the filter's compass gate";
     sum << "; the filter allows for " << Fixed(100 * r.homing_outlier, 1) << " % outliers";
+    if (r.homing_releases > 0) sum << " and widened its cloud " << r.homing_releases << " times after results no particle explained";
     sum << (clean->homing_csv ? " (homing.csv)\n" : "\n");
     io::WriteFileAtomic(dir + "summary.txt", sum.str());
     std::fputs(sum.str().c_str(), stdout);

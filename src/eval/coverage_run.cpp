@@ -149,6 +149,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.wheel_scale = filter.wheel_scale();
   r.homing_gated = filter.homing_gated();
   r.homing_outlier = filter_options.homing_outlier;
+  r.homing_releases = filter.homing_releases();
   r.homing_audit = audit.records();
   r.nodes = map.size();
   nlohmann::json nodes = nlohmann::json::array();

@@ -171,6 +171,20 @@ void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement
                     log_weights, outlier);
 }
 
+bool HomingResultExplained(const ParticleCloud& current, const LandmarkMeasurement& m, double kappa_home,
+                           double kappa_compass, double outlier) {
+  if (outlier <= 0.0 || !m.measurement.valid || m.landmark == nullptr || m.landmark->empty()) return true;
+  if (!std::isfinite(m.measurement.home_angle) || !std::isfinite(m.measurement.compass)) return true;
+  std::vector<double> out(static_cast<size_t>(current.size()), 0.0);
+  AddLogWeightsImpl(current, *m.landmark, m.measurement, m.cue, kappa_home, kappa_compass, out, 0.0);
+  const bool home = m.cue != HomingCue::kCompass, compass = m.cue != HomingCue::kHomeVector;
+  const double log_nz = std::log(double(m.landmark->size())) + (home ? LogVonMisesNormaliser(kappa_home) : 0.0) +
+                        (compass ? LogVonMisesNormaliser(kappa_compass) : 0.0);
+  const double log_uniform = std::log(outlier) - double(int(home) + int(compass)) * std::log(2.0 * kPi);
+  const double best = *std::max_element(out.begin(), out.end());
+  return std::log1p(-outlier) + best - log_nz >= log_uniform;
+}
+
 std::vector<double> HomingLogWeights(const ParticleCloud& current,
                                      std::span<const LandmarkMeasurement> measurements,
                                      double kappa_home, double kappa_compass, double outlier) {

@@ -4,6 +4,7 @@
 #include <deque>
 #include <optional>
 #include <stdexcept>
+#include <span>
 #include <string>
 #include <variant>
 
@@ -35,8 +36,14 @@ struct MapRangeCorrection {
   RangeScan scan;
   std::shared_ptr<const LikelihoodField> field;
 };
+// Widening the cloud (ParticleFilterOptions::homing_unexplained_release): every particle moved by
+// its own stored standard normal draws (3 M of them), so that a replay widens it the same way.
+struct DiffusionCorrection {
+  double sd_xy = 0.0, sd_theta = 0.0;
+  std::vector<double> z;
+};
 struct Correction {
-  std::variant<HomingCorrection, RangeCorrection, MapRangeCorrection> data;
+  std::variant<HomingCorrection, RangeCorrection, MapRangeCorrection, DiffusionCorrection> data;
   double u = 0.0;  // the low-variance resampling draw
 };
 
@@ -73,6 +80,8 @@ struct ParticleFilter::Impl {
   std::optional<WheelCalibration> calibration;  // off unless enabled (the paper's filter has none)
   int64_t gated = 0;         // homing measurements the compass gate kept out
   int gated_in_a_row = 0;    // ... since the last one it let through
+  int unexplained_in_a_row = 0;  // homing results no particle explained, since the last one some did
+  int64_t released = 0;          // times the cloud was widened after homing_unexplained_release of them
 
   Impl(const ParticleFilterOptions& o, double a, Rng r) : options(o), axle(a), rng(r) {}
 
@@ -101,6 +110,17 @@ struct ParticleFilter::Impl {
   }
 
   void Apply(const Correction& c, ParticleCloud& cloud) const {
+    if (const auto* d = std::get_if<DiffusionCorrection>(&c.data)) {
+      const std::span<Particle> ps = cloud.mutable_particles();
+      for (size_t i = 0; i < ps.size(); ++i) {
+        Particle& p = ps[i];
+        const size_t k = 3 * i;
+        p.x += d->sd_xy * d->z[k];
+        p.y += d->sd_xy * d->z[k + 1];
+        p.theta = WrapAngle(p.theta + d->sd_theta * d->z[k + 2]);
+      }
+      return;
+    }
     std::vector<double> lw(static_cast<size_t>(cloud.size()));
     for (int i = 0; i < cloud.size(); ++i) lw[static_cast<size_t>(i)] = std::log(cloud[i].w);
     if (const auto* h = std::get_if<HomingCorrection>(&c.data)) {
@@ -126,6 +146,7 @@ struct ParticleFilter::Impl {
                               " not in history [" + std::to_string(history.front().id) + ", " +
                               std::to_string(history.back().id) + "]");
     c.u = rng.Uniform();
+    const bool diffusion = std::holds_alternative<DiffusionCorrection>(c.data);
     const double heading_before = calibration ? history.back().corrected.Estimate().theta : 0.0;
     Apply(c, rec->corrected);
     rec->corrections.push_back(std::move(c));
@@ -139,7 +160,8 @@ struct ParticleFilter::Impl {
       cur.corrected = cur.predicted;
       for (const Correction& later : cur.corrections) Apply(later, cur.corrected);
     }
-    if (calibration)
+    // A widening moves the mean only by chance: nothing for the wheel calibration to learn.
+    if (calibration && !diffusion)
       calibration->ObserveCorrection(AngleDiff(history.back().corrected.Estimate().theta, heading_before));
   }
 };
@@ -217,6 +239,31 @@ bool ParticleFilter::CorrectHoming(std::span<const LandmarkMeasurement> measurem
     h.landmarks.push_back({m.measurement, *m.landmark, cue});
   }
   if (h.landmarks.empty()) return false;
+  const int release = im.options.homing_unexplained_release;
+  if (release > 0 && im.options.homing_outlier > 0.0) {
+    bool widen = false;
+    for (const StoredLandmark& l : h.landmarks) {
+      const LandmarkMeasurement m{l.measurement, &l.landmark, l.cue};
+      if (HomingResultExplained(rec->corrected, m, im.options.kappa_home(), im.options.kappa_compass(),
+                                im.options.homing_outlier)) {
+        im.unexplained_in_a_row = 0;
+      } else if (++im.unexplained_in_a_row >= release) {
+        widen = true;
+      }
+    }
+    if (widen) {
+      // Every recent result disagrees with every particle: the cloud, not the map, is wrong more
+      // likely than not. Widen it, so that this correction can pick the particles that agree.
+      DiffusionCorrection d;
+      d.sd_xy = im.options.release_spread_xy;
+      d.sd_theta = im.options.release_spread_theta;
+      d.z.resize(3 * static_cast<size_t>(rec->corrected.size()));
+      for (double& z : d.z) z = im.rng.Normal();
+      im.AddCorrection(Correction{std::move(d), 0.0}, capture);
+      im.unexplained_in_a_row = 0;
+      ++im.released;
+    }
+  }
   impl_->AddCorrection(Correction{std::move(h), 0.0}, capture);
   return true;
 }
@@ -270,6 +317,8 @@ void ParticleFilter::EnableWheelCalibration(const WheelCalibrationOptions& optio
 }
 
 int64_t ParticleFilter::homing_gated() const { return impl_->gated; }
+
+int64_t ParticleFilter::homing_releases() const { return impl_->released; }
 
 double ParticleFilter::wheel_scale() const { return impl_->calibration ? impl_->calibration->scale() : 0.0; }
 

@@ -310,5 +310,36 @@ TEST(ParticleFilter, ANearLandmarkGivesTheCompassOnly) {
   EXPECT_GT(after(0.04), 0.01);       // 5 cm is beyond a 4 cm threshold: both cues again
 }
 
+// homing_unexplained_release: a cloud that is 0.8 rad off in heading, tight, so that correct
+// homing results are more than the mixture's reach from every particle. Without the release they
+// are all taken as outliers and the heading stays off for good; with it, after 10 in a row the
+// cloud is widened and the next results pull it toward the truth.
+TEST(ParticleFilter, ResultsNoParticleExplainsWidenTheCloudAfterTheRelease) {
+  const Pose2 truth{1.0, 1.0, 0.0};
+  const Pose2 landmark_pose{1.5, 1.3, 0.0};
+  const ParticleCloud landmark = LandmarkAt(landmark_pose, 100);
+  const LandmarkMeasurement m{Perfect(truth, landmark_pose), &landmark, HomingCue::kBoth};
+  auto run = [&](int release) {
+    ParticleFilterOptions o;
+    o.homing_outlier = 0.05;
+    o.homing_unexplained_release = release;
+    ParticleFilter f(o, kGeometry, truth, Rng(7));
+    std::vector<Particle> p(100);
+    for (int i = 0; i < 100; ++i) p[size_t(i)] = {truth.x, truth.y, 0.8 + 0.04 * (i / 99.0 - 0.5), 0.01};
+    f.SetCloud(ParticleCloud(std::move(p)));
+    for (int k = 0; k < 30; ++k) {
+      f.Predict(0.0, 0.0, 0.0);
+      f.CorrectHoming(std::span(&m, 1), f.step());
+    }
+    return std::pair{std::abs(f.Estimate().theta), f.homing_releases()};
+  };
+  const auto [off, none] = run(0);
+  EXPECT_GT(off, 0.75);
+  EXPECT_EQ(none, 0);
+  const auto [corrected, releases] = run(10);
+  EXPECT_LT(corrected, 0.4) << releases << " releases";
+  EXPECT_GE(releases, 1);
+}
+
 }  // namespace
 }  // namespace meander::localization

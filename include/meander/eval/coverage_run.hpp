@@ -67,6 +67,7 @@ struct CleaningRunResult {
   double final_heading_error_rad = 0.0;     // the same for the heading (estimate − truth, wrapped)
   double wheel_scale = 0.0;                 // the differential wheel scale the filter learned (robot side)
   int64_t homing_gated = 0;                 // homing measurements the filter's compass gate kept out
+  int64_t homing_releases = 0;              // times the filter widened its cloud (homing_unexplained_release)
   double homing_outlier = 0.0;              // ε the filter used: the share of homing results it took as outliers
   bool returned_home = false;
   std::string return_end;                   // how the way home ended (ApartmentCleaner::return_end)

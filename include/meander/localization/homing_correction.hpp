@@ -45,6 +45,12 @@ void AddHomingLogWeights(const ParticleCloud& current, const LandmarkMeasurement
                          double kappa_home, double kappa_compass, std::span<double> log_weights,
                          double outlier = 0.0);
 
+// Whether some particle of `current` explains the result better than the outlier component of
+// the mixture above: (1 − ε) L_i ≥ ε U for at least one i. Always true for ε <= 0 and for
+// invalid measurements (they carry nothing either way).
+bool HomingResultExplained(const ParticleCloud& current, const LandmarkMeasurement& m, double kappa_home,
+                           double kappa_compass, double outlier);
+
 // log w_i = Σ_L log w_i^L over all landmarks of one correction step (eq. 7, superposition §3.3.4).
 std::vector<double> HomingLogWeights(const ParticleCloud& current,
                                      std::span<const LandmarkMeasurement> measurements,

@@ -92,6 +92,9 @@ class ParticleFilter {
   void EnableWheelCalibration(const WheelCalibrationOptions& options);
   // Homing measurements not applied because of the compass gate (options().homing_compass_gate).
   int64_t homing_gated() const;
+  // Times the cloud was widened after ParticleFilterOptions::homing_unexplained_release homing
+  // results in a row that no particle explained.
+  int64_t homing_releases() const;
   double wheel_scale() const;  // the differential scale now applied (0 when not enabled)
 
   const ParticleFilterOptions& options() const;

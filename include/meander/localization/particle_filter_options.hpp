@@ -37,6 +37,16 @@ struct ParticleFilterOptions {
   // ... but after this many gated measurements in a row the next one is applied whatever its
   // compass: a heading that really is off by more than the gate is not locked out for good.
   int homing_gate_release = 20;
+  // With homing_outlier > 0 (not in the paper): after this many homing results in a row that no
+  // particle explains (every particle's von Mises term below the outlier term: more than about
+  // 0.4 rad from every prediction), the cloud at the capture step is widened by these spreads
+  // before the next correction. The mixture keeps one result against a drifted landmark cloud
+  // from dragging the estimate, but it also keeps a heading that really is 0.8 rad off from
+  // being corrected by results that are right (office_b_furnitures, noise model, seed 3: 70 min;
+  // docs/RESULTS.md, session 23). 0: off.
+  int homing_unexplained_release = 0;
+  double release_spread_xy = 0.2;     // [m]
+  double release_spread_theta = 0.3;  // [rad]
   // [m] A landmark nearer than this (between the means of the current and the landmark cloud)
   // gives the compass only, not the home vector (not in the paper, whose lanes keep landmarks
   // 0.3 m away): the direction toward a view taken a few centimetres away is what min-warping
@@ -79,6 +89,9 @@ struct ParticleFilterOptions {
     v("homing_outlier", homing_outlier, -1.0, 0.5, "share of homing results taken as outliers, uniform over their angles (-1: the homing method's, min-warping 0.05, noise model 0, in clean runs at least cleaner.homing_outlier_floor; 0: the paper's eq. 6)");
     v("homing_compass_gate", homing_compass_gate, 0.0, 3.15, "a homing measurement whose compass is further than this from the predicted one is not applied [rad] (0: no gate)");
     v("homing_gate_release", homing_gate_release, 1, 100000, "gated homing measurements in a row after which the next one is applied anyway (20)");
+    v("homing_unexplained_release", homing_unexplained_release, 0, 100000, "with homing_outlier > 0: after this many homing results in a row that no particle explains, the cloud is widened (0: off)");
+    v("release_spread_xy", release_spread_xy, 0.0, 5.0, "... by this position spread [m] (0.2)");
+    v("release_spread_theta", release_spread_theta, 0.0, 3.2, "... and this heading spread [rad] (0.3)");
     v("home_vector_min_distance", home_vector_min_distance, 0.0, 10.0, "a landmark nearer than this gives the compass only, not the home vector [m] (0: always both)");
     v("sigma_map", sigma_map, 1e-3, 1.0, "map range correction: sigma of a beam end point's distance to the map's nearest obstacle [m] (0.05)");
     v("map_outlier", map_outlier, 1e-6, 0.99, "map range correction: share of readings the map does not explain (0.2)");
