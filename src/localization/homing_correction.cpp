@@ -93,6 +93,21 @@ double LogVonMisesNormaliser(double kappa) {
   return std::log(2.0 * kPi) + log_i0;
 }
 
+// The mixture: log((1 − ε) L_i + ε U) with L_i = exp(out_i) / (N Z), U = (2π)^−k, k = cues used.
+struct MixtureTerms {
+  double log_inlier;   // log(1 − ε)
+  double log_nz;       // log(N Z)
+  double log_uniform;  // log(ε U)
+};
+MixtureTerms Mixture(HomingCue cue, size_t landmark_particles, double kappa_home, double kappa_compass,
+                     double outlier) {
+  const bool home = cue != HomingCue::kCompass, compass = cue != HomingCue::kHomeVector;
+  return {std::log1p(-outlier),
+          std::log(double(landmark_particles)) + (home ? LogVonMisesNormaliser(kappa_home) : 0.0) +
+              (compass ? LogVonMisesNormaliser(kappa_compass) : 0.0),
+          std::log(outlier) - double(int(home) + int(compass)) * std::log(2.0 * kPi)};
+}
+
 void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landmark,
                        const homing::HomingMeasurement& meas, HomingCue cue, double kappa_home,
                        double kappa_compass, std::span<double> log_weights, double outlier) {
@@ -147,14 +162,9 @@ void AddLogWeightsImpl(const ParticleCloud& current, const ParticleCloud& landma
     for (size_t i = 0; i < m; ++i) log_weights[i] += out[i];
     return;
   }
-  // The mixture: log((1 − ε) L_i + ε U) with L_i = exp(out_i) / (N Z), U = (2π)^−k.
-  const bool home = cue != HomingCue::kCompass, compass = cue != HomingCue::kHomeVector;
-  const double log_nz = std::log(double(lp.size())) + (home ? LogVonMisesNormaliser(kappa_home) : 0.0) +
-                        (compass ? LogVonMisesNormaliser(kappa_compass) : 0.0);
-  const double log_uniform = std::log(outlier) - double(int(home) + int(compass)) * std::log(2.0 * kPi);
-  const double log_inlier = std::log1p(-outlier);
+  const MixtureTerms t = Mixture(cue, lp.size(), kappa_home, kappa_compass, outlier);
   for (size_t i = 0; i < m; ++i) {
-    log_weights[i] += internal::LogAddExp(log_inlier + out[i] - log_nz, log_uniform);
+    log_weights[i] += internal::LogAddExp(t.log_inlier + out[i] - t.log_nz, t.log_uniform);
   }
 }
 
@@ -177,12 +187,9 @@ bool HomingResultExplained(const ParticleCloud& current, const LandmarkMeasureme
   if (!std::isfinite(m.measurement.home_angle) || !std::isfinite(m.measurement.compass)) return true;
   std::vector<double> out(static_cast<size_t>(current.size()), 0.0);
   AddLogWeightsImpl(current, *m.landmark, m.measurement, m.cue, kappa_home, kappa_compass, out, 0.0);
-  const bool home = m.cue != HomingCue::kCompass, compass = m.cue != HomingCue::kHomeVector;
-  const double log_nz = std::log(double(m.landmark->size())) + (home ? LogVonMisesNormaliser(kappa_home) : 0.0) +
-                        (compass ? LogVonMisesNormaliser(kappa_compass) : 0.0);
-  const double log_uniform = std::log(outlier) - double(int(home) + int(compass)) * std::log(2.0 * kPi);
+  const MixtureTerms t = Mixture(m.cue, size_t(m.landmark->size()), kappa_home, kappa_compass, outlier);
   const double best = *std::max_element(out.begin(), out.end());
-  return std::log1p(-outlier) + best - log_nz >= log_uniform;
+  return t.log_inlier + best - t.log_nz >= t.log_uniform;
 }
 
 std::vector<double> HomingLogWeights(const ParticleCloud& current,

@@ -373,7 +373,7 @@ void ApartmentCleaner::EdgePass(
   // pass the other way round turns about there: the same wall, now on the other side.
   SetTransit(TransitPurpose::kToEdgePass);
   if (bumped_) BackOff(on_cycle);
-  if (!DriveToDock(plan_to, on_cycle)) {
+  if (DriveToDock(plan_to, on_cycle) != "arrived") {
     end = "no_way_to_dock";
     return;
   }
@@ -758,8 +758,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   SetMode(CleanerMode::kReturn);
   // The way home may take longer than what is left of max_sim_time.
   time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
-  returned_home_ = DriveToDock(plan_to, on_cycle);
-  return_end_ = dock_drive_end_;
+  return_end_ = DriveToDock(plan_to, on_cycle);
   if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
   SetMode(CleanerMode::kDone);
   Cycle(on_cycle);
@@ -1016,9 +1015,8 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
   }
 }
 
-bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {
+std::string ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {
   bool there = false;
-  dock_drive_end_ = "attempts";
   const size_t contacts_before = contacts_.size();
   int retraced = 0;
   // A way home (planned or the trail) that bumps before it got anywhere is wedged against
@@ -1051,20 +1049,14 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
     const TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
     if (plan.ok()) {
       there = drive_home(plan.path);
-      if (!there && !progressed()) {
-        dock_drive_end_ = "stuck";
-        break;
-      }
+      if (!there && !progressed()) return "stuck";
       continue;
     }
     // ... or, when the belief walls the robot in (scans at drifted estimates), its own trail,
     // which the body has driven (§10.1: "use the map to return to its starting point"): first
     // the way it just came, 0.5, 1, 2, ... m (out of a passage too tight for a planned path; the
     // trail home cuts loops and may cut a corner there), then the whole trail home.
-    if (!config_.cleaner.trail_home) {
-      dock_drive_end_ = "no_path";
-      break;
-    }
+    if (!config_.cleaner.trail_home) return "no_path";
     if (retraced < config_.cleaner.return_retraces) {
       const RetracePath back = Retrace(0.5 * std::ldexp(1.0, retraced++));
       if (back.points.size() >= 2) {
@@ -1074,19 +1066,11 @@ bool ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<vo
       }
     }
     const std::vector<Eigen::Vector2d> trail = TrailHome();
-    if (trail.size() < 2) {
-      dock_drive_end_ = "no_path";
-      break;
-    }
+    if (trail.size() < 2) return "no_path";
     there = drive_home(trail);
-    if (!there && !progressed()) {
-      dock_drive_end_ = "stuck";
-      break;
-    }
+    if (!there && !progressed()) return "stuck";
   }
-  if (there) dock_drive_end_ = "arrived";
-  else if (OutOfTime()) dock_drive_end_ = "time";
-  return there;
+  return there ? "arrived" : OutOfTime() ? "time" : "attempts";
 }
 
 void ApartmentCleaner::SweepUp(

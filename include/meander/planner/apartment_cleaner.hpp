@@ -552,7 +552,7 @@ class ApartmentCleaner {
   const std::vector<PartRecord>& parts() const { return parts_; }
   const std::vector<DecisionRecord>& decisions() const { return decisions_; }
   double transit_length() const { return transit_length_; }  // [m] estimated, transit and return
-  bool returned_home() const { return returned_home_; }
+  bool returned_home() const { return return_end_ == "arrived"; }
   // How the way home at the end ended: "arrived" (by the estimate), "stuck" (return_stuck_attempts
   // attempts in a row without progress), "no_path" (no planned path and no trail to follow),
   // "attempts" (return_attempts used up), "time" (return_time used up); "" before it began.
@@ -607,8 +607,9 @@ class ApartmentCleaner {
                const std::function<void(const CleanerStatus&)>& on_cycle, bool local = false);
   bool OutOfTime() const;
   // To the dock: planned paths around what the way bumped into, retraces out of tight corners,
-  // the trail home (return_attempts). True when it got there by its own estimate.
-  bool DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
+  // the trail home (return_attempts). How it ended, in return_end()'s words ("arrived": there by
+  // its own estimate).
+  std::string DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
   // The edge pass (edge_pass): to the dock, then along the walls until the loop closes. reverse:
   // the pass the other way round after a wedge (edge_reverse), from the dock facing away from
   // the first pass's heading, until it meets the first pass's trail.
@@ -692,9 +693,7 @@ class ApartmentCleaner {
   Pose2 last_mark_;
   int absorbed_nodes_ = 0;
   double transit_length_ = 0.0;
-  bool returned_home_ = false;
-  std::string return_end_;      // the way home at the end (return_end())
-  std::string dock_drive_end_;  // the last DriveToDock's end, in return_end()'s words
+  std::string return_end_;  // the way home at the end (return_end())
   int transit_bumps_ = 0;
   std::shared_ptr<const localization::LikelihoodField> field_;  // of the occupancy map (map_correction)
   // Sight lines to landmarks (landmark_sight_lines) on the occupancy map's 2-D view, projected
