@@ -18,6 +18,7 @@
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/wedge_escape.hpp"
+#include "meander/planner/repeat_share_field.hpp"
 
 namespace meander::planner {
 namespace {
@@ -714,9 +715,15 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   tight.margin = std::min(tight.margin, config_.cleaner.tight_margin);
   const TransitPlanner tight_transit(tight);
   // A path with the full margin if there is one, else with the tight margin.
+  // With transit.repeat_weight, paths are weighed by the floor they would sweep a second time by
+  // the robot's belief of what it cleaned.
   auto plan_to = [&](const FootprintChecker& c, const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
-    TransitResult p = transit.Plan(c, from, to, uint32_t(rng_.NextU64()));
-    if (!p.ok()) p = tight_transit.Plan(c, from, to, uint32_t(rng_.NextU64()));
+    std::vector<float> share;
+    if (config_.transit.repeat_weight > 0.0)
+      share = OncePassedShare(c.geometry(), *cleaned_, config_.cleaner.port_width, config_.transit.repeat_uncleaned);
+    const std::vector<float>* repeat_share = share.empty() ? nullptr : &share;
+    TransitResult p = transit.Plan(c, from, to, uint32_t(rng_.NextU64()), {}, repeat_share);
+    if (!p.ok()) p = tight_transit.Plan(c, from, to, uint32_t(rng_.NextU64()), {}, repeat_share);
     return p;
   };
   CleanParts(transit, tight_transit, plan_to, on_cycle);

@@ -109,11 +109,14 @@ class SeededSimplifier : public og::PathSimplifier {
   }
 };
 
-// The shortest 8-connected path over belief cells valid with `margin` from s's cell to g's cell
+// The cheapest 8-connected path over belief cells valid with `margin` from s's cell to g's cell
 // (A*, a diagonal step only with both side cells valid), as s, the cell centres between, g; empty
-// when there is none or s or g does not join its cell's centre by a valid segment.
+// when there is none or s or g does not join its cell's centre by a valid segment. A step costs
+// its length, times 1 + weight x the mean share of its two cells when share is given (the
+// Euclidean heuristic stays admissible: no step costs less than its length).
 std::vector<Eigen::Vector2d> GridPath(const FootprintChecker& checker, const Eigen::Vector2d& s,
-                                      const Eigen::Vector2d& g, double margin) {
+                                      const Eigen::Vector2d& g, double margin,
+                                      const std::vector<float>* share = nullptr, double weight = 0.0) {
   const auto& geo = checker.geometry();
   int sc = 0, sr = 0, gc = 0, gr = 0;
   geo.CellOf(s.x(), s.y(), &sc, &sr);
@@ -145,7 +148,9 @@ std::vector<Eigen::Vector2d> GridPath(const FootprintChecker& checker, const Eig
         if ((dc == 0 && dr == 0) || !valid(c + dc, r + dr)) continue;
         if (dc != 0 && dr != 0 && !(valid(c + dc, r) && valid(c, r + dr))) continue;
         const size_t j = geo.Index(c + dc, r + dr);
-        const float nd = cost[i] + (dc != 0 && dr != 0 ? diag : res);
+        float step = dc != 0 && dr != 0 ? diag : res;
+        if (share) step *= 1.0f + float(weight) * 0.5f * ((*share)[i] + (*share)[j]);
+        const float nd = cost[i] + step;
         if (nd < cost[j]) {
           cost[j] = nd;
           parent[j] = long(i);
@@ -162,6 +167,31 @@ std::vector<Eigen::Vector2d> GridPath(const FootprintChecker& checker, const Eig
       !checker.IsSegmentValid(path[path.size() - 2], path.back(), margin))
     return {};
   return path;
+}
+
+// Straightens a grid path where that costs no more: from each kept point, the furthest later
+// point whose straight segment is valid and costs at most the path it replaces (so the result
+// never costs more than the grid path, and a straight segment over floor worn in stays one).
+std::vector<Eigen::Vector2d> ShortenByCost(const FootprintChecker& checker, const std::vector<Eigen::Vector2d>& path,
+                                           double margin, const std::vector<float>& share, double weight) {
+  if (path.size() <= 2) return path;
+  const auto& geo = checker.geometry();
+  // Cost of the path from point 0 to each point, along the grid path.
+  std::vector<double> along(path.size(), 0.0);
+  for (size_t i = 1; i < path.size(); ++i)
+    along[i] = along[i - 1] + WeightedPathCost({path[i - 1], path[i]}, geo, share, weight);
+  std::vector<Eigen::Vector2d> out{path.front()};
+  size_t i = 0;
+  while (i + 1 < path.size()) {
+    size_t best = i + 1;
+    for (size_t j = i + 2; j < path.size(); ++j) {
+      if (!checker.IsSegmentValid(path[i], path[j], margin)) break;
+      if (WeightedPathCost({path[i], path[j]}, geo, share, weight) <= along[j] - along[i] + 1e-9) best = j;
+    }
+    out.push_back(path[best]);
+    i = best;
+  }
+  return out;
 }
 
 // The nearest point to p (cell centres, ties by index) with the full margin, reachable from p on
@@ -220,11 +250,30 @@ double PathLength(const std::vector<Eigen::Vector2d>& path) {
   return l;
 }
 
+double WeightedPathCost(const std::vector<Eigen::Vector2d>& path, const occupancy::GridGeometry& geometry,
+                        const std::vector<float>& share, double weight) {
+  double cost = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i - 1], b = path[i];
+    const double len = (b - a).norm();
+    const int n = std::max(1, int(std::ceil(len / (0.5 * geometry.resolution))));
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * ((k + 0.5) / n);
+      int c = 0, r = 0;
+      geometry.CellOf(p.x(), p.y(), &c, &r);
+      sum += geometry.Contains(c, r) ? share[geometry.Index(c, r)] : 0.0;
+    }
+    cost += len * (1.0 + weight * sum / n);
+  }
+  return cost;
+}
+
 TransitPlanner::TransitPlanner(const TransitPlannerOptions& options) : options_(options) {}
 
 TransitResult TransitPlanner::Plan(const FootprintChecker& checker, const Eigen::Vector2d& start,
-                                   const Eigen::Vector2d& goal, uint32_t seed,
-                                   const std::function<bool()>& stop) const {
+                                   const Eigen::Vector2d& goal, uint32_t seed, const std::function<bool()>& stop,
+                                   const std::vector<float>* repeat_share) const {
   const TransitPlannerOptions& o = options_;
   TransitResult result;
   const auto s = NearestFullMargin(checker, start, o, o.start_margin);
@@ -313,6 +362,18 @@ TransitResult TransitPlanner::Plan(const FootprintChecker& checker, const Eigen:
     for (size_t i = 0; i < path->getStateCount(); ++i) {
       const auto* v = path->getState(i)->as<ob::RealVectorStateSpace::StateType>();
       middle.emplace_back(v->values[0], v->values[1]);
+    }
+  }
+  if (repeat_share && o.repeat_weight > 0.0 && repeat_share->size() == checker.geometry().size()) {
+    // There is a way (RRT-Connect found it, or the straight segment is valid): the cheapest one
+    // by length and the floor it would sweep a second time replaces it when cheaper.
+    const std::vector<Eigen::Vector2d> cells = GridPath(checker, *s, *g, o.margin, repeat_share, o.repeat_weight);
+    if (cells.size() >= 2) {
+      std::vector<Eigen::Vector2d> weighed = ShortenByCost(checker, cells, o.margin, *repeat_share, o.repeat_weight);
+      const auto& geo = checker.geometry();
+      if (WeightedPathCost(weighed, geo, *repeat_share, o.repeat_weight) <
+          WeightedPathCost(middle, geo, *repeat_share, o.repeat_weight))
+        middle = std::move(weighed);
     }
   }
   // start -> s -> ... -> g -> goal, without repeated points.

@@ -169,5 +169,45 @@ TEST(TransitPlanner, TheGridGuideTakesTheShortWayRoundAnIslandForEverySeed) {
   EXPECT_GT(long_way, 0);
 }
 
+// A 6 m x 3 m room; the straight way from (1, 1.5) to (5, 1.5) runs along a band the robot has
+// cleaned once (y 1.0-2.0); the floor beside it is not once-cleaned.
+TEST(TransitPlanner, WeighedByTheFloorItWouldRepeatTheWayKeepsOffFloorCleanedOnce) {
+  auto belief = MakeBelief(-0.5, -0.5, 6.6, 3.6, 0.05, CellState::kUnknown);
+  AddRoom(belief, {0.0, 0.0}, {6.0, 3.0});
+  const FootprintChecker checker(belief, kRadius);
+  const auto& geo = checker.geometry();
+  std::vector<float> share(geo.size(), 0.0f);
+  for (size_t i = 0; i < share.size(); ++i) {
+    const double y = geo.CellCenter(i).y();
+    share[i] = y >= 1.0 && y <= 2.0 ? 1.0f : 0.0f;
+  }
+  TransitPlannerOptions weighed;
+  weighed.repeat_weight = 3.0;
+  const Eigen::Vector2d from{1.0, 1.5}, to{5.0, 1.5};
+  for (uint32_t seed = 1; seed <= 5; ++seed) {
+    const TransitResult plain = TransitPlanner().Plan(checker, from, to, seed, {}, &share);
+    ASSERT_TRUE(plain.ok());
+    EXPECT_NEAR(plain.length, 4.0, 1e-9) << "without the weight: the straight segment";
+    const TransitResult r = TransitPlanner(weighed).Plan(checker, from, to, seed, {}, &share);
+    ASSERT_EQ(r.status, TransitStatus::kExact) << "seed " << seed;
+    EXPECT_TRUE(PathCollisionFree(belief, r)) << "seed " << seed;
+    EXPECT_LT(WeightedPathCost(r.path, geo, share, 3.0), WeightedPathCost(plain.path, geo, share, 3.0));
+    // Out of the band and back: most of the way lies outside it, and no longer than needed.
+    double inside = 0.0;
+    for (size_t i = 1; i < r.path.size(); ++i) {
+      const int n = 100;
+      for (int k = 0; k < n; ++k) {
+        const Eigen::Vector2d p = r.path[i - 1] + (r.path[i] - r.path[i - 1]) * ((k + 0.5) / n);
+        if (p.y() >= 1.0 && p.y() <= 2.0) inside += (r.path[i] - r.path[i - 1]).norm() / n;
+      }
+    }
+    EXPECT_LT(inside, 1.5) << "seed " << seed;
+    EXPECT_LT(r.length, 6.5) << "seed " << seed;
+    // The same seed and field give the same path.
+    const TransitResult again = TransitPlanner(weighed).Plan(checker, from, to, seed, {}, &share);
+    EXPECT_EQ(again.path, r.path);
+  }
+}
+
 }  // namespace
 }  // namespace meander::planner

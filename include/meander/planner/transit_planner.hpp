@@ -44,6 +44,14 @@ struct TransitPlannerOptions {
   // but 28 of 30 runs docked (apartment_a seed 2 lost its edge pass, 82.7 %; family seed 7 ended
   // 1.6 m off) against 30 of 30.
   bool grid_guide = false;
+  // With a repeat share field passed to Plan() (OncePassedShare: the floor a port there would
+  // sweep a second time), a metre of path costs 1 + repeat_weight x that share. RRT-Connect (or
+  // the straight segment) still decides whether there is a way; the belief grid's cheapest path
+  // by that cost (A* over the same validity), shortened only where a straight segment costs no
+  // more, replaces it when it is cheaper. 0: off, paths by length alone.
+  double repeat_weight = 0.0;
+  // ... and floor not cleaned yet weighs the same (a pass now repeats the part's pass later).
+  bool repeat_uncleaned = false;
 
   template <class V>
   void Visit(V& v) {
@@ -55,6 +63,8 @@ struct TransitPlannerOptions {
     v("range", range, 0.02, 10.0, "RRT-Connect extension step [m] (0.5)");
     v("simplify", simplify, "simplify the path (shortcuts, vertex reduction)");
     v("grid_guide", grid_guide, "take the belief grid's shortest path, simplified, when shorter than RRT-Connect's (off)");
+    v("repeat_uncleaned", repeat_uncleaned, "with repeat_weight, floor not cleaned yet weighs like floor cleaned once (off)");
+    v("repeat_weight", repeat_weight, 0.0, 100.0, "extra cost per metre of transit over floor the robot believes cleaned once, which the port would sweep again (0: off, by length alone)");
   }
 };
 
@@ -82,9 +92,11 @@ class TransitPlanner {
   explicit TransitPlanner(const TransitPlannerOptions& options = {});
 
   // Plans on the checker's belief. stop (optional) is polled every iteration in addition to the
-  // iteration budget; seed seeds every random source of this query.
+  // iteration budget; seed seeds every random source of this query. repeat_share (optional, one
+  // value in [0, 1] per cell of the checker's grid) weighs the path with options().repeat_weight.
   TransitResult Plan(const FootprintChecker& checker, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                     uint32_t seed, const std::function<bool()>& stop = {}) const;
+                     uint32_t seed, const std::function<bool()>& stop = {},
+                     const std::vector<float>* repeat_share = nullptr) const;
 
   const TransitPlannerOptions& options() const { return options_; }
 
@@ -93,5 +105,9 @@ class TransitPlanner {
 };
 
 double PathLength(const std::vector<Eigen::Vector2d>& path);
+// [m] the path's length weighed by 1 + weight x share (per cell of geometry, sampled every half
+// cell; points outside the grid count as share 0).
+double WeightedPathCost(const std::vector<Eigen::Vector2d>& path, const occupancy::GridGeometry& geometry,
+                        const std::vector<float>& share, double weight);
 
 }  // namespace meander::planner
