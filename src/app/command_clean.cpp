@@ -331,6 +331,7 @@ void RegisterCleanCommand(CLI::App& app) {
     for (const eval::MotionShare& ms : r.by_motion)
       by_motion[ms.motion] = {{"length_m", ms.length_m}, {"cleaned_m2", ms.cleaned_m2}, {"repeated", ms.repeated}};
     m["by_motion"] = by_motion;
+    m["without_transit"] = {{"coverage", r.without_transit.coverage}, {"repeated", r.without_transit.repeated}};
     m["transit_by_purpose_m"] = r.transit_by_purpose_m;
     io::WriteFileAtomic(dir + "metrics.json", m.dump(2) + "\n");
 
@@ -357,6 +358,8 @@ void RegisterCleanCommand(CLI::App& app) {
       sum << (k ? "; " : " ") << ms.motion << " " << Fixed(ms.length_m, 1) << " m, " << Fixed(ms.cleaned_m2, 1)
           << " m^2, " << Fixed(100 * ms.repeated, 0) << " %";
     }
+    sum << "\nwithout the transits (the port off on the way): coverage " << Fixed(100 * r.without_transit.coverage, 1)
+        << " %, repeated " << Fixed(100 * r.without_transit.repeated, 1) << " %";
     sum << "\ntransit by purpose:";
     const char* sep = " ";
     for (const auto& [purpose, length] : r.transit_by_purpose_m) {

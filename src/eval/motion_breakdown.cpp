@@ -51,6 +51,18 @@ std::vector<MotionShare> CoverageByMotion(const CleanableFloor& floor, const std
   return out;
 }
 
+CoverageReport CoverageWithoutTransit(const CleanableFloor& floor, const std::vector<PathStretch>& path,
+                                      double port_width) {
+  occupancy::PortCoverage swept(floor.geometry, port_width);
+  for (const PathStretch& s : path) {
+    // A transit between two motions separates their passes (the port is off on the way).
+    swept.Break();
+    if (MotionIndex(s.part) == MotionIndex(kTransitStretch)) continue;
+    for (const Pose2& p : s.poses) swept.AddPose(p);
+  }
+  return EvaluateCoverage(floor, swept);
+}
+
 io::Canvas DrawMotionBreakdown(const std::vector<MotionShare>& by_motion,
                                const std::map<std::string, double>& transit_by_purpose_m, double cleanable_m2,
                                const std::string& title) {

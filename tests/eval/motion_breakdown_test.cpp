@@ -39,6 +39,34 @@ TEST(CoverageByMotion, EachMotionCountsItsOwnPathAndFloor) {
   EXPECT_LT(m[1].repeated, 0.05);
 }
 
+// The same part and transit back, then a second part over the first one's floor: with the port
+// off on the transit, the floor is swept twice (the two parts), not three times, and the transit
+// adds nothing, so a transit over a part's floor is what makes it repeated in the full count.
+TEST(CoverageWithoutTransit, TheTransitsCleanNothingAndRepeatNothing) {
+  const world::FloorPlan plan = world::MakeRectangleRoom(4.0, 2.0, 2.5, 0.02);
+  CoverageOptions o;
+  const CleanableFloor floor = ComputeCleanableFloor(plan, Pose2(0.5, 1.0, 0.0), o);
+  PathStretch part{0, {}}, transit{kTransitStretch, {}}, other_side{1, {}};
+  for (double x = 0.5; x <= 3.5 + 1e-9; x += 0.01) part.poses.push_back({x, 1.0, 0.0});
+  for (double x = 3.5; x >= 0.5 - 1e-9; x -= 0.01) transit.poses.push_back({x, 1.15, kPi});
+  for (double x = 0.5; x <= 3.5 + 1e-9; x += 0.01) other_side.poses.push_back({x, 0.7, 0.0});
+  const CoverageReport all = EvaluateCoverage(floor, [&] {
+    occupancy::PortCoverage c(floor.geometry, 0.3);
+    for (const PathStretch* s : {&part, &transit, &other_side}) {
+      c.Break();
+      for (const Pose2& p : s->poses) c.AddPose(p);
+    }
+    return c;
+  }());
+  const CoverageReport without = CoverageWithoutTransit(floor, {part, transit, other_side}, 0.3);
+  // Two lanes 0.6 m apart with a 0.3 m port: about 2 x 0.93 m^2, nothing repeated.
+  EXPECT_NEAR(without.cleaned_m2, 2 * 0.93, 0.08);
+  EXPECT_LT(without.repeated, 0.05);
+  // The transit 0.15 m beside the first lane cleans a strip of its own and repeats half its width.
+  EXPECT_GT(all.cleaned_m2, without.cleaned_m2 + 0.35);
+  EXPECT_GT(all.repeated, 0.15);  // 0.45 of 2.3 m^2
+}
+
 // The picture's bars are as long as the figures: the parts' colour covers 2.5 times the pixels of
 // the edge pass's (path 100 m against 25 m; floor 10 m^2 half repeated against 5 m^2 once), and a
 // motion that never ran has no bar.

@@ -58,6 +58,7 @@ struct CleaningRunResult {
   double path_length_m = 0.0;               // true
   double transit_length_m = 0.0;            // true, transit and return
   std::vector<MotionShare> by_motion;       // the path by motion, and what each cleaned alone
+  CoverageReport without_transit;           // coverage as if the port were off on transits
   // [m] true transit path by what it was for (planner::TransitPurpose names; "home": the way back)
   std::map<std::string, double> transit_by_purpose_m;
   double sim_time_s = 0.0;

@@ -26,6 +26,12 @@ struct MotionShare {
 std::vector<MotionShare> CoverageByMotion(const CleanableFloor& floor, const std::vector<PathStretch>& path,
                                           double port_width);
 
+// Coverage as if the port cleaned on every motion but the transits (a robot that switches its
+// suction off on the way): what the transits add to coverage, and the least repeated coverage a
+// cheaper choice of transit paths could reach with the same parts, sweeps and edge pass.
+CoverageReport CoverageWithoutTransit(const CleanableFloor& floor, const std::vector<PathStretch>& path,
+                                      double port_width);
+
 // The breakdown as a picture (motion.png): a bar per motion for its path, the transit split by
 // purpose, and a bar per motion for the floor it alone swept (the repeated share darker) against
 // the cleanable floor.
