@@ -726,7 +726,10 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     if (!p.ok()) p = tight_transit.Plan(c, from, to, uint32_t(rng_.NextU64()), {}, repeat_share);
     return p;
   };
-  CleanParts(transit, tight_transit, plan_to, on_cycle);
+  const bool split_rounds = config_.cleaner.edge_pass && config_.cleaner.parts_after_edge_pass &&
+                            config_.cleaner.first_round_min_gain > config_.objective.min_gain;
+  CleanParts(transit, tight_transit, plan_to, on_cycle,
+             split_rounds ? config_.cleaner.first_round_min_gain : config_.objective.min_gain);
 
   if (config_.cleaner.edge_pass) EdgePass(plan_to, on_cycle);
   if (config_.cleaner.edge_pass && config_.cleaner.edge_reverse &&
@@ -748,7 +751,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     stuck_ = 0;
     fresh_starts_ = 0;
     const size_t parts_before = parts_.size();
-    CleanParts(transit, tight_transit, plan_to, on_cycle);
+    CleanParts(transit, tight_transit, plan_to, on_cycle, config_.objective.min_gain);
     edge_pass_.parts_after = int(parts_.size() - parts_before);
     for (size_t i = parts_before; i < parts_.size(); ++i) edge_pass_.parts_after_gain_m2 += parts_[i].belief_gain_m2;
   }
@@ -772,15 +775,18 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 }
 
 void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit,
-                                  const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {
+                                  const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle,
+                                  double min_gain) {
   const PartCandidateGenerator generator(config_.candidates);
+  AreaVsTransitOptions objective_options = config_.objective;
+  objective_options.min_gain = min_gain;
   int& next_id = next_part_id_;
   while (next_id < config_.cleaner.max_parts && !OutOfTime()) {
     if (bumped_) BackOff(on_cycle);
     const auto t0 = std::chrono::steady_clock::now();
     DecisionRecord decision;
     const GainTrust trust(outcomes_, config_.gain_trust);
-    const AreaVsTransitObjective objective(config_.objective, trust);
+    const AreaVsTransitObjective objective(objective_options, trust);
     const occupancy::OccupancyGrid2D grid = BeliefGrid();
     const FootprintChecker checker(grid, config_.robot.radius());
     // The candidates see the bumper contacts as obstacles (lanes are not proposed through a leg

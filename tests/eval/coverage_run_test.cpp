@@ -217,6 +217,36 @@ TEST(RunCleaning, PartsAfterTheEdgePassCleanARoomOnlyThePassEntered) {
   EXPECT_TRUE(with.returned_home);
 }
 
+// A room with a sofa against one wall and a table in the middle. With first_round_min_gain the
+// parts before the edge pass are only the large ones (each predicted at least that much), the
+// small ones come after the pass, which has cleaned the bands along the walls and round the
+// furniture by then, so that fewer of them are worth it: fewer parts, the same coverage.
+// (Measured here: 5 parts against 18, coverage 98.4 against 98.7 %, repeated 76 % both: in one
+// furnished room with perfect odometry the transits between the small parts are short.)
+TEST(RunCleaning, LargePartsFirstThenTheEdgePassThenTheSmallOnes) {
+  world::FloorPlan plan = world::MakeRectangleRoom(5.0, 3.5, 2.5, 0.02);
+  world::SetCellsInRect(plan, {2.0, 1.4}, {3.0, 2.2}, world::CellClass::kOccupied);  // table
+  world::SetCellsInRect(plan, {1.2, 2.9}, {3.4, 3.5}, world::CellClass::kOccupied);  // sofa
+  world::RebuildSpans(plan);
+  auto run = [&plan](double first_round) {
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+    c.cleaner.cleaner.first_round_min_gain = first_round;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  };
+  const CleaningRunResult split = run(0.5), single = run(0.0);
+  std::printf("split: coverage %.3f repeated %.3f parts %zu (%d after the pass); single round: %.3f %.3f %zu (%d)\n",
+              split.truth.coverage, split.truth.repeated, split.parts.size(), split.edge_pass.parts_after,
+              single.truth.coverage, single.truth.repeated, single.parts.size(), single.edge_pass.parts_after);
+  ASSERT_GE(split.edge_pass.parts_after, 0);
+  const size_t before_pass = split.parts.size() - size_t(split.edge_pass.parts_after);
+  ASSERT_GE(before_pass, 2u);
+  for (size_t i = 1; i < before_pass; ++i)
+    EXPECT_GE(split.parts[i].predicted_gain_m2 * split.parts[i].gain_trust, 0.5 - 1e-9) << "part " << i;
+  EXPECT_LT(split.parts.size() * 2, single.parts.size());
+  EXPECT_GT(split.truth.coverage, single.truth.coverage - 0.01);
+  EXPECT_TRUE(split.returned_home);
+}
+
 // A block in the middle of a room (a bed, a sofa): the edge pass from the dock follows the room's
 // walls and never comes near it. With island_passes the cleaner goes round it as well, its rim
 // on the left, and cleans the band along it that the lanes' ends leave.

@@ -260,6 +260,12 @@ struct ApartmentCleanerOptions {
   // 89.2 % (every seed +0.0 ... +0.6), studio 92.0 -> 91.9 %, apartment_a 93.3 -> 93.5 %, 30/30
   // docked; 2-3 parts and about 20 min more a run.
   bool parts_after_edge_pass = true;
+  // [m^2] with the edge pass and parts_after_edge_pass, the parts before the pass are only those
+  // worth this much (0: objective.min_gain, one round as before); the small ones come after it,
+  // when the pass has cleaned the band along the walls that most of them would chase (two-lane
+  // parts along walls: 90 of the family apartment's 125 parts, session 7), so that fewer are
+  // worth it.
+  double first_round_min_gain = 0.0;
   // After the edge pass, passes round the walls and furniture it never went round (WallIsland:
   // the wall between three doors that open into each other, a bed in the middle of a room), at
   // most this many, nearest first (0: off); islands with a rim shorter than island_min_rim [m]
@@ -405,6 +411,7 @@ struct ApartmentCleanerOptions {
     v("edge_reverse", edge_reverse, "an edge pass that ended wedged is followed by one from the dock the other way round, up to the first one's trail (on)");
     v("island_passes", island_passes, 0, 1000, "after the edge pass, passes round at most this many walls and furniture it never went round, nearest first (8; 0: off)");
     v("island_min_rim", island_min_rim, 0.1, 100.0, "an island for island_passes has a rim at least this long [m] (1.5: not legs and posts)");
+    v("first_round_min_gain", first_round_min_gain, 0.0, 1000.0, "with the edge pass and parts_after_edge_pass: before the pass only parts worth this much, the small ones after it [m^2] (0: objective.min_gain, no split)");
     v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
@@ -599,8 +606,10 @@ class ApartmentCleaner {
   std::vector<Eigen::Vector2d> TrailBack(double length) const;
   // Adjoining parts (§10.1), one planner decision after another, until no candidate is worth
   // one (or time runs out); between decisions, explorations and backups when nothing is.
+  // min_gain [m^2]: the smallest gain worth a part in this round (objective.min_gain, or
+  // cleaner.first_round_min_gain before the edge pass).
   void CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit, const PlanTo& plan_to,
-                  const std::function<void(const CleanerStatus&)>& on_cycle);
+                  const std::function<void(const CleanerStatus&)>& on_cycle, double min_gain);
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const PlanTo& plan_to,
