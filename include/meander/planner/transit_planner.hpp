@@ -48,7 +48,12 @@ struct TransitPlannerOptions {
   // sweep a second time), a metre of path costs 1 + repeat_weight x that share. RRT-Connect (or
   // the straight segment) still decides whether there is a way; the belief grid's cheapest path
   // by that cost (A* over the same validity), shortened only where a straight segment costs no
-  // more, replaces it when it is cheaper. 0: off, paths by length alone.
+  // more, replaces it when it is cheaper. 0: off, paths by length alone. Measured (session 24,
+  // min-warping, seeds 1-5): 2 -> repeated coverage -1.0 / +1.3 / -2.2 points (studio /
+  // apartment_a / family), 5 -> -2.2 / +0.1 / -1.4, coverage within a point, 15 and 14 of 15
+  // docked, up to a quarter more collisions (grid paths run at the margin). Small, because by the
+  // middle of a run most floor has two passes already and a transit's ends lie on floor a part
+  // has just cleaned once: without the transits at all, repeated coverage would still be 64-68 %.
   double repeat_weight = 0.0;
   // ... and floor not cleaned yet weighs the same (a pass now repeats the part's pass later).
   bool repeat_uncleaned = false;
