@@ -728,8 +728,11 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   };
   const bool split_rounds = config_.cleaner.edge_pass && config_.cleaner.parts_after_edge_pass &&
                             config_.cleaner.first_round_min_gain > config_.objective.min_gain;
+  const double first_band = config_.cleaner.edge_pass ? std::max(config_.cleaner.edge_defer_band,
+                                                                  config_.cleaner.first_round_defer_band)
+                                                     : 0.0;
   CleanParts(transit, tight_transit, plan_to, on_cycle,
-             split_rounds ? config_.cleaner.first_round_min_gain : config_.objective.min_gain);
+             split_rounds ? config_.cleaner.first_round_min_gain : config_.objective.min_gain, first_band);
 
   if (config_.cleaner.edge_pass) EdgePass(plan_to, on_cycle);
   if (config_.cleaner.edge_pass && config_.cleaner.edge_reverse &&
@@ -751,7 +754,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     stuck_ = 0;
     fresh_starts_ = 0;
     const size_t parts_before = parts_.size();
-    CleanParts(transit, tight_transit, plan_to, on_cycle, config_.objective.min_gain);
+    CleanParts(transit, tight_transit, plan_to, on_cycle, config_.objective.min_gain, config_.cleaner.edge_defer_band);
     edge_pass_.parts_after = int(parts_.size() - parts_before);
     for (size_t i = parts_before; i < parts_.size(); ++i) edge_pass_.parts_after_gain_m2 += parts_[i].belief_gain_m2;
   }
@@ -776,7 +779,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
 
 void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit,
                                   const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle,
-                                  double min_gain) {
+                                  double min_gain, double defer_band) {
   const PartCandidateGenerator generator(config_.candidates);
   AreaVsTransitOptions objective_options = config_.objective;
   objective_options.min_gain = min_gain;
@@ -804,8 +807,8 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
     view.cleaned_stop.share = config_.part.cleaned_stop_share;
     view.cleaned_stop.min_lane = 2 * config_.part.node_distance;
     std::vector<uint8_t> deferred;
-    if (config_.cleaner.edge_pass && config_.cleaner.edge_defer_band > 0.0) {
-      deferred = EdgePassBand(grid, config_.cleaner.edge_defer_band);
+    if (config_.cleaner.edge_pass && defer_band > 0.0) {
+      deferred = EdgePassBand(grid, defer_band);
       view.deferred = &deferred;
     }
     if (config_.cleaner.min_uncleaned_width > 0.0) {

@@ -247,6 +247,37 @@ TEST(RunCleaning, LargePartsFirstThenTheEdgePassThenTheSmallOnes) {
   EXPECT_TRUE(split.returned_home);
 }
 
+// The band along the walls deferred to the edge pass, and the pass cut short after half a metre
+// (as a pass that gets lost or wedged ends early): with edge_defer_band no part ever takes the
+// band, and it stays uncleaned; with first_round_defer_band only the parts before the pass leave
+// it, and the parts after the pass clean it. Sweeps off, so that the parts alone are compared.
+TEST(RunCleaning, ABandDeferredOnlyBeforeTheEdgePassIsCleanedWhenThePassEndsEarly) {
+  world::FloorPlan plan = world::MakeRectangleRoom(4.0, 3.0, 2.5, 0.02);
+  world::SetCellsInRect(plan, {1.6, 1.2}, {2.4, 1.8}, world::CellClass::kOccupied);  // a table
+  world::RebuildSpans(plan);
+  auto run = [&plan](double both_rounds, double first_round) {
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+    c.cleaner.cleaner.sweeps = false;
+    c.cleaner.cleaner.edge_pass_length = 0.5;
+    c.cleaner.cleaner.edge_defer_band = both_rounds;
+    c.cleaner.cleaner.first_round_defer_band = first_round;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  };
+  const CleaningRunResult none = run(0.0, 0.0), both = run(0.25, 0.0), first = run(0.0, 0.25);
+  std::printf("coverage: no deferral %.3f, both rounds %.3f, first round only %.3f; parts %zu / %zu / %zu\n",
+              none.truth.coverage, both.truth.coverage, first.truth.coverage, none.parts.size(), both.parts.size(),
+              first.parts.size());
+  // Measured: 91.8 / 90.7 / 93.1 %, 10 / 5 / 8 parts.
+  auto before_pass = [](const CleaningRunResult& r) { return r.parts.size() - size_t(std::max(0, r.edge_pass.parts_after)); };
+  // Up to the pass, first-round-only and both-rounds are the same run: fewer parts than without.
+  EXPECT_EQ(before_pass(first), before_pass(both));
+  EXPECT_LT(before_pass(both), before_pass(none));
+  EXPECT_LT(both.truth.coverage, none.truth.coverage);
+  EXPECT_GT(first.truth.coverage, both.truth.coverage + 0.01);
+  EXPECT_GT(first.truth.coverage, none.truth.coverage - 0.01);
+  EXPECT_GE(first.edge_pass.parts_after, 1);
+}
+
 // A block in the middle of a room (a bed, a sofa): the edge pass from the dock follows the room's
 // walls and never comes near it. With island_passes the cleaner goes round it as well, its rim
 // on the left, and cleans the band along it that the lanes' ends leave.

@@ -308,6 +308,10 @@ struct ApartmentCleanerOptions {
   // 4-9 points lower, coverage up to 1 point lower with perfect localisation and 3-10 points
   // lower with the noise model, where the floor left to the pass is lost with the pass.
   double edge_defer_band = 0.0;
+  // [m] the same band, but only for the parts before the edge pass (0: off). After the pass, with
+  // parts_after_edge_pass, the band counts again: what the pass left of it (a pass that got lost
+  // or wedged) is then a part's gain, not lost with the pass as with edge_defer_band.
+  double first_round_defer_band = 0.0;
   // [m] uncleaned floor of the robot's cleaned map in strips narrower than this is no part's
   // gain (UncleanedSlivers): the lines the estimate's few centimetres leave between lanes and
   // parts, which the port really swept. 0: all counts.
@@ -403,6 +407,7 @@ struct ApartmentCleanerOptions {
     v("edge_loop_overlap", edge_loop_overlap, 0.0, 100.0, "... and on this far past it [m] (0.6)");
     v("edge_stuck_bumps", edge_stuck_bumps, 1, 100000, "bumps within edge_stuck_distance that mean the edge pass is wedged (6)");
     v("edge_defer_band", edge_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no part's gain [m] (0: counted, the default; 0.25 repeats less, misses more)");
+    v("first_round_defer_band", first_round_defer_band, 0.0, 1.0, "with the edge pass, floor this near an obstacle is no gain of the parts before the pass; after it, it counts again [m] (0: off)");
     v("min_uncleaned_width", min_uncleaned_width, 0.0, 2.0, "uncleaned floor in strips narrower than this is no part's gain [m] (0: all counts)");
     v("edge_map_updates", edge_map_updates, "the edge pass writes its range scans into the occupancy map (on)");
     v("edge_homing", edge_homing, "homing corrections on the edge pass (off: only measured, for the lost test and the relocalization)");
@@ -611,9 +616,10 @@ class ApartmentCleaner {
   // Adjoining parts (§10.1), one planner decision after another, until no candidate is worth
   // one (or time runs out); between decisions, explorations and backups when nothing is.
   // min_gain [m^2]: the smallest gain worth a part in this round (objective.min_gain, or
-  // cleaner.first_round_min_gain before the edge pass).
+  // cleaner.first_round_min_gain before the edge pass); defer_band [m]: floor this near a belief
+  // obstacle is no part's gain in this round (0: all counts).
   void CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit, const PlanTo& plan_to,
-                  const std::function<void(const CleanerStatus&)>& on_cycle, double min_gain);
+                  const std::function<void(const CleanerStatus&)>& on_cycle, double min_gain, double defer_band);
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const PlanTo& plan_to,
