@@ -310,7 +310,10 @@ struct ApartmentCleanerOptions {
   double edge_defer_band = 0.0;
   // [m] the same band, but only for the parts before the edge pass (0: off). After the pass, with
   // parts_after_edge_pass, the band counts again: what the pass left of it (a pass that got lost
-  // or wedged) is then a part's gain, not lost with the pass as with edge_defer_band.
+  // or wedged) is then a part's gain, not lost with the pass as with edge_defer_band. Measured
+  // with 0.25 (session 24, min-warping, seeds 1-10): repeated coverage 85.1 / 83.7 / 85.7 ->
+  // 80.2 / 78.1 / 80.9 % (studio / apartment_a / family), 7-12 % less time, coverage 92.2 / 93.9 /
+  // 90.3 -> 92.2 / 92.9 / 90.0 %, 29 of 30 docked (against 30): off, coverage and docking first.
   double first_round_defer_band = 0.0;
   // [m] uncleaned floor of the robot's cleaned map in strips narrower than this is no part's
   // gain (UncleanedSlivers): the lines the estimate's few centimetres leave between lanes and
