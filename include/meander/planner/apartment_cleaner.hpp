@@ -267,8 +267,8 @@ struct ApartmentCleanerOptions {
   // worth it. Measured (session 24, min-warping, seeds 1-5, docs/RESULTS.md): where the pass
   // closed its loop, repeated coverage 71-78 % against 81-86 % and the parts' own 29-42 % against
   // 52-55 %, coverage within a point; but the pass, run on a map of fewer parts, got lost or
-  // ended at its bump limit in 2 (0.3) and 5 (1.0) of 15 runs, and 1 and 5 runs then ended off the
-  // dock (against 0 of 15). Off until the pass holds its estimate on a sparser map.
+  // ended at its bump limit in 4 of 15 runs (0.3 and 1.0 both), and 1 (0.3) and 5 (1.0) runs
+  // ended off the dock (against 0 of 15). Off until the pass holds its estimate on a sparser map.
   double first_round_min_gain = 0.0;
   // After the edge pass, passes round the walls and furniture it never went round (WallIsland:
   // the wall between three doors that open into each other, a bed in the middle of a room), at
