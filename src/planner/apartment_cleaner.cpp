@@ -10,6 +10,7 @@
 
 #include "meander/core/angles.hpp"
 #include "meander/occupancy/sight_line.hpp"
+#include "meander/planner/axis_wall_tracker.hpp"
 #include "meander/planner/backing_out.hpp"
 #include "meander/planner/edge_band.hpp"
 #include "meander/planner/uncleaned_slivers.hpp"
@@ -425,9 +426,20 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
   bool stuck = false, lost = false, met_trail = false;
   compass_disagreement_ = 0.0;
   std::deque<double> recent_bumps;  // travelled [m] at each bump
+  AxisWallOptions axis_options;
+  axis_options.heading_tolerance = config_.cleaner.edge_axes_tolerance;
+  AxisWallTracker axis_walls(axis_options, dock_.theta, side);
+  int since_axis_correction = 0;
   while (!OutOfTime() && travelled < max_length && bumps <= config_.cleaner.edge_pass_bumps) {
-    const WheelOdometry odo = robot_.Step(follower.Step(robot_.ReadRanges(), bumped));
+    const RangeScan scan = robot_.ReadRanges();
+    const WheelOdometry odo = robot_.Step(follower.Step(scan, bumped));
     filter_.Predict(odo, filter_.options().k_odo);
+    if (config_.cleaner.edge_wall_axes && config_.cleaner.corrections &&
+        ++since_axis_correction >= filter_.options().range_correction_interval) {
+      since_axis_correction = 0;
+      if (const auto line = axis_walls.Update(filter_.Estimate(), scan, travelled))
+        filter_.CorrectRange(axis_walls.WallSideBeams(scan), *line, filter_.step());
+    }
     bumped = robot_.Bumped();
     if (bumped) {
       ++bumps;
@@ -731,20 +743,30 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   const double first_band = config_.cleaner.edge_pass ? std::max(config_.cleaner.edge_defer_band,
                                                                   config_.cleaner.first_round_defer_band)
                                                      : 0.0;
-  CleanParts(transit, tight_transit, plan_to, on_cycle,
-             split_rounds ? config_.cleaner.first_round_min_gain : config_.objective.min_gain, first_band);
-
-  if (config_.cleaner.edge_pass) EdgePass(plan_to, on_cycle);
-  if (config_.cleaner.edge_pass && config_.cleaner.edge_reverse &&
-      (edge_pass_.end == "wedged" || edge_pass_.end == "bumps") && !OutOfTime())
-    EdgePass(plan_to, on_cycle, true);
   // Islands are what the pass did not go round: without a pass (no way to the dock) every wall is.
   auto island_passes = [&] {
     if (config_.cleaner.island_passes > 0 && edge_pass_.end != "no_way_to_dock" && !OutOfTime())
       IslandPasses(plan_to, on_cycle);
   };
-  if (config_.cleaner.edge_pass) island_passes();
-  if (config_.cleaner.edge_pass && config_.cleaner.parts_after_edge_pass && !OutOfTime()) {
+  auto edge_passes = [&] {
+    EdgePass(plan_to, on_cycle);
+    if (config_.cleaner.edge_reverse && (edge_pass_.end == "wedged" || edge_pass_.end == "bumps") && !OutOfTime())
+      EdgePass(plan_to, on_cycle, true);
+    island_passes();
+  };
+  const bool pass_first = config_.cleaner.edge_pass && config_.cleaner.edge_pass_first;
+  if (pass_first) edge_passes();
+  const size_t parts_before_round = parts_.size();
+  CleanParts(transit, tight_transit, plan_to, on_cycle,
+             split_rounds && !pass_first ? config_.cleaner.first_round_min_gain : config_.objective.min_gain,
+             pass_first ? config_.cleaner.edge_defer_band : first_band);
+  if (pass_first) {  // every part but part 0 came after the pass
+    edge_pass_.parts_after = int(parts_.size() - parts_before_round);
+    for (size_t i = parts_before_round; i < parts_.size(); ++i) edge_pass_.parts_after_gain_m2 += parts_[i].belief_gain_m2;
+  }
+
+  if (config_.cleaner.edge_pass && !pass_first) edge_passes();
+  if (config_.cleaner.edge_pass && !pass_first && config_.cleaner.parts_after_edge_pass && !OutOfTime()) {
     // The edge pass has scanned the floor along every wall it followed, rooms and corners the
     // parts never reached among them: parts again on what the belief knows now (measured:
     // family apartment, min-warping, 10 seeds: coverage +0.0 ... +0.6 points, none lower). The

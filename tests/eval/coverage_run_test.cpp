@@ -352,5 +352,30 @@ TEST(RunCleaning, AWayHomeThatRanOutOfTimeSaysSo) {
   EXPECT_GT(r.dock_error_m, 0.3);
 }
 
+// The edge pass right after part 0 (cleaner.edge_pass_first): the band along the walls and round
+// the furniture is cleaned once before the other parts are chosen, so that none of them is a
+// two-lane part chasing it (and a transit to it); every part but part 0 comes after the pass.
+TEST(RunCleaning, TheEdgePassFirstLeavesFewerPartsThatRepeatLess) {
+  world::FloorPlan plan = world::MakeRectangleRoom(5.0, 3.5, 2.5, 0.02);
+  world::SetCellsInRect(plan, {2.0, 1.4}, {3.0, 2.2}, world::CellClass::kOccupied);  // table
+  world::SetCellsInRect(plan, {1.2, 2.9}, {3.4, 3.5}, world::CellClass::kOccupied);  // sofa
+  world::RebuildSpans(plan);
+  auto run = [&plan](bool pass_first) {
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+    c.cleaner.cleaner.edge_pass_first = pass_first;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  };
+  const CleaningRunResult first = run(true), last = run(false);
+  std::printf("pass first: coverage %.3f repeated %.3f parts %zu; pass after the parts: %.3f %.3f %zu\n",
+              first.truth.coverage, first.truth.repeated, first.parts.size(), last.truth.coverage,
+              last.truth.repeated, last.parts.size());
+  EXPECT_EQ(first.edge_pass.end, "loop_closed");
+  EXPECT_EQ(first.edge_pass.parts_after, int(first.parts.size()) - 1);
+  EXPECT_LT(first.parts.size(), last.parts.size());
+  EXPECT_LT(first.truth.repeated, last.truth.repeated - 0.03);
+  EXPECT_GT(first.truth.coverage, last.truth.coverage - 0.01);
+  EXPECT_TRUE(first.returned_home);
+}
+
 }  // namespace
 }  // namespace meander::eval

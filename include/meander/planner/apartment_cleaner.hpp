@@ -260,6 +260,20 @@ struct ApartmentCleanerOptions {
   // 89.2 % (every seed +0.0 ... +0.6), studio 92.0 -> 91.9 %, apartment_a 93.3 -> 93.5 %, 30/30
   // docked; 2-3 parts and about 20 min more a run.
   bool parts_after_edge_pass = true;
+  // The edge pass right after part 0, before all other parts (off: after them). The pass then
+  // cleans the band along every wall once, before any part chases it with a two-lane part along
+  // the wall and a transit to it, and the parts that follow see that band cleaned in the belief.
+  // But the pass runs on part 0's map only: it corrects with its range beams against the map it
+  // is drawing itself (no homing, edge_homing off), and what it drew at a drifted estimate is the
+  // map the parts after it are planned on. parts_after_edge_pass is then moot.
+  bool edge_pass_first = false;
+  // On the edge pass (and the island passes), a straight wall beside the body, while the estimate
+  // heads within edge_axes_tolerance of the dock wall's direction or a right angle to it, corrects
+  // the estimate as a line in exactly that direction (planner/axis_wall_tracker.hpp, §3.4's wall
+  // correction): the pass's heading held by the walls where there is no map to home against.
+  // Assumes walls at right angles (off: no such assumption).
+  bool edge_wall_axes = false;
+  double edge_axes_tolerance = 0.2;  // [rad]
   // [m^2] with the edge pass and parts_after_edge_pass, the parts before the pass are only those
   // worth this much (0: objective.min_gain, one round as before); the small ones come after it,
   // when the pass has cleaned the band along the walls that most of them would chase (two-lane
@@ -424,6 +438,9 @@ struct ApartmentCleanerOptions {
     v("island_passes", island_passes, 0, 1000, "after the edge pass, passes round at most this many walls and furniture it never went round, nearest first (8; 0: off)");
     v("island_min_rim", island_min_rim, 0.1, 100.0, "an island for island_passes has a rim at least this long [m] (1.5: not legs and posts)");
     v("first_round_min_gain", first_round_min_gain, 0.0, 1000.0, "with the edge pass and parts_after_edge_pass: before the pass only parts worth this much, the small ones after it [m^2] (0: objective.min_gain, no split)");
+    v("edge_wall_axes", edge_wall_axes, "on the edge pass, straight walls beside the body heading near the dock wall's axes correct the estimate as lines along those axes (off; assumes walls at right angles)");
+    v("edge_axes_tolerance", edge_axes_tolerance, 0.01, 0.7, "edge_wall_axes: the estimate heads this near an axis [rad] (0.2)");
+    v("edge_pass_first", edge_pass_first, "the edge pass right after part 0, before the other parts (off: after them)");
     v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
@@ -508,8 +525,8 @@ struct EdgePassRecord {
   int reverse_bumps = 0;
   int reverse_wedges = 0;
   std::string reverse_end = "not run";
-  // Parts run after the pass on the floor it scanned (ApartmentCleanerOptions::parts_after_edge_pass);
-  // -1: that round did not run.
+  // Parts run after the pass on the floor it scanned (ApartmentCleanerOptions::parts_after_edge_pass;
+  // with edge_pass_first, every part but part 0); -1: that round did not run.
   int parts_after = -1;
   // The passes round islands the first passes never went round (ApartmentCleanerOptions::island_passes).
   int islands = -1;  // -1: not run
