@@ -265,13 +265,20 @@ struct ApartmentCleanerOptions {
   // the wall and a transit to it, and the parts that follow see that band cleaned in the belief.
   // But the pass runs on part 0's map only: it corrects with its range beams against the map it
   // is drawing itself (no homing, edge_homing off), and what it drew at a drifted estimate is the
-  // map the parts after it are planned on. parts_after_edge_pass is then moot.
+  // map the parts after it are planned on. parts_after_edge_pass is then moot. Measured (session
+  // 25, seeds 1-5, docs/RESULTS.md): perfect localisation, repeated coverage 86.0 / 82.6 / 84.5 ->
+  // 70.3 / 66.2 / 70.4 % (studio / apartment_a / family), half the parts, 18-30 % less time,
+  // coverage 0.2-1.7 points lower; min-warping, 3 of 15 runs docked, the pass lost in its own map
+  // (it needs loop closure). Off.
   bool edge_pass_first = false;
   // On the edge pass (and the island passes), a straight wall beside the body, while the estimate
   // heads within edge_axes_tolerance of the dock wall's direction or a right angle to it, corrects
   // the estimate as a line in exactly that direction (planner/axis_wall_tracker.hpp, §3.4's wall
   // correction): the pass's heading held by the walls where there is no map to home against.
-  // Assumes walls at right angles (off: no such assumption).
+  // Assumes walls at right angles (off: no such assumption). Measured (session 25, min-warping,
+  // seeds 1-5): with edge_pass_first every studio pass closed its loop (2 of 5 ended at the bump
+  // limit without), but the position still drifted 0.65 m and 4 of 15 runs docked; after the
+  // parts, coverage -0.5 ... +0.3 points, two passes ended at the bump limit (none without). Off.
   bool edge_wall_axes = false;
   double edge_axes_tolerance = 0.2;  // [rad]
   // [m^2] with the edge pass and parts_after_edge_pass, the parts before the pass are only those
