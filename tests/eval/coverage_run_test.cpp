@@ -217,17 +217,23 @@ TEST(RunCleaning, PartsAfterTheEdgePassCleanARoomOnlyThePassEntered) {
   EXPECT_TRUE(with.returned_home);
 }
 
-// A room with a sofa against one wall and a table in the middle. With first_round_min_gain the
-// parts before the edge pass are only the large ones (each predicted at least that much), the
-// small ones come after the pass, which has cleaned the bands along the walls and round the
-// furniture by then, so that fewer of them are worth it: fewer parts, the same coverage.
-// (Measured here: 5 parts against 18, coverage 98.4 against 98.7 %, repeated 76 % both: in one
-// furnished room with perfect odometry the transits between the small parts are short.)
-TEST(RunCleaning, LargePartsFirstThenTheEdgePassThenTheSmallOnes) {
+// A room with a sofa against one wall and a table in the middle.
+world::FloorPlan RoomWithSofaAndTable() {
   world::FloorPlan plan = world::MakeRectangleRoom(5.0, 3.5, 2.5, 0.02);
   world::SetCellsInRect(plan, {2.0, 1.4}, {3.0, 2.2}, world::CellClass::kOccupied);  // table
   world::SetCellsInRect(plan, {1.2, 2.9}, {3.4, 3.5}, world::CellClass::kOccupied);  // sofa
   world::RebuildSpans(plan);
+  return plan;
+}
+
+// With first_round_min_gain the parts before the edge pass are only the large ones (each
+// predicted at least that much), the small ones come after the pass, which has cleaned the bands
+// along the walls and round the furniture by then, so that fewer of them are worth it: fewer
+// parts, the same coverage.
+// (Measured here: 5 parts against 18, coverage 98.4 against 98.7 %, repeated 76 % both: in one
+// furnished room with perfect odometry the transits between the small parts are short.)
+TEST(RunCleaning, LargePartsFirstThenTheEdgePassThenTheSmallOnes) {
+  const world::FloorPlan plan = RoomWithSofaAndTable();
   auto run = [&plan](double first_round) {
     CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
     c.cleaner.cleaner.first_round_min_gain = first_round;
@@ -356,10 +362,7 @@ TEST(RunCleaning, AWayHomeThatRanOutOfTimeSaysSo) {
 // the furniture is cleaned once before the other parts are chosen, so that none of them is a
 // two-lane part chasing it (and a transit to it); every part but part 0 comes after the pass.
 TEST(RunCleaning, TheEdgePassFirstLeavesFewerPartsThatRepeatLess) {
-  world::FloorPlan plan = world::MakeRectangleRoom(5.0, 3.5, 2.5, 0.02);
-  world::SetCellsInRect(plan, {2.0, 1.4}, {3.0, 2.2}, world::CellClass::kOccupied);  // table
-  world::SetCellsInRect(plan, {1.2, 2.9}, {3.4, 3.5}, world::CellClass::kOccupied);  // sofa
-  world::RebuildSpans(plan);
+  const world::FloorPlan plan = RoomWithSofaAndTable();
   auto run = [&plan](bool pass_first) {
     CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
     c.cleaner.cleaner.edge_pass_first = pass_first;
