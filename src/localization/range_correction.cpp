@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "meander/core/angles.hpp"
+
 namespace meander::localization {
 
 double ExpectedRange(const Pose2& pose, double bearing, const WallLine& wall, double range_max) {
@@ -18,6 +20,18 @@ double ExpectedRange(const Pose2& pose, double bearing, const WallLine& wall, do
   const double t = -h / nd;
   if (t < 0.0 || t > range_max) return range_max;
   return t;
+}
+
+RangeScan WallSideBeams(const RangeScan& scan, bool left) {
+  RangeScan out;
+  out.stamp = scan.stamp;
+  for (const RangeReading& r : scan.readings) {
+    const double b = WrapAngle(r.bearing);
+    if ((b > 0) != left) continue;
+    if (std::abs(std::sin(b)) < std::sin(DegToRad(45.0))) continue;
+    out.readings.push_back(r);
+  }
+  return out;
 }
 
 void AddRangeLogWeights(const ParticleCloud& current, const RangeScan& scan, const WallLine& wall,

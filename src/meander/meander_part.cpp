@@ -174,17 +174,7 @@ double MeanderPart::FrontClearance(const RangeScan& scan) const {
 }
 
 RangeScan MeanderPart::WallSideBeams(const RangeScan& scan) const {
-  // §3.4: the (two) beams on the wall side, roughly perpendicular to the lane.
-  RangeScan out;
-  out.stamp = scan.stamp;
-  for (const RangeReading& r : scan.readings) {
-    const double b = WrapAngle(r.bearing);
-    const bool left = b > 0;
-    if (left != (wall_side_ == Side::kLeft)) continue;
-    if (std::abs(std::sin(b)) < std::sin(DegToRad(45.0))) continue;
-    out.readings.push_back(r);
-  }
-  return out;
+  return localization::WallSideBeams(scan, wall_side_ == Side::kLeft);  // §3.4
 }
 
 bool MeanderPart::SeesWall(const RangeScan& scan, const Pose2& est) const {

@@ -754,16 +754,18 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
       EdgePass(plan_to, on_cycle, true);
     island_passes();
   };
+  // The parts from parts_[first] on ran after the edge pass.
+  auto note_parts_after_pass = [&](size_t first) {
+    edge_pass_.parts_after = int(parts_.size() - first);
+    for (size_t i = first; i < parts_.size(); ++i) edge_pass_.parts_after_gain_m2 += parts_[i].belief_gain_m2;
+  };
   const bool pass_first = config_.cleaner.edge_pass && config_.cleaner.edge_pass_first;
   if (pass_first) edge_passes();
   const size_t parts_before_round = parts_.size();
   CleanParts(transit, tight_transit, plan_to, on_cycle,
              split_rounds && !pass_first ? config_.cleaner.first_round_min_gain : config_.objective.min_gain,
              pass_first ? config_.cleaner.edge_defer_band : first_band);
-  if (pass_first) {  // every part but part 0 came after the pass
-    edge_pass_.parts_after = int(parts_.size() - parts_before_round);
-    for (size_t i = parts_before_round; i < parts_.size(); ++i) edge_pass_.parts_after_gain_m2 += parts_[i].belief_gain_m2;
-  }
+  if (pass_first) note_parts_after_pass(parts_before_round);  // every part but part 0
 
   if (config_.cleaner.edge_pass && !pass_first) edge_passes();
   if (config_.cleaner.edge_pass && !pass_first && config_.cleaner.parts_after_edge_pass && !OutOfTime()) {
@@ -777,8 +779,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     fresh_starts_ = 0;
     const size_t parts_before = parts_.size();
     CleanParts(transit, tight_transit, plan_to, on_cycle, config_.objective.min_gain, config_.cleaner.edge_defer_band);
-    edge_pass_.parts_after = int(parts_.size() - parts_before);
-    for (size_t i = parts_before; i < parts_.size(); ++i) edge_pass_.parts_after_gain_m2 += parts_[i].belief_gain_m2;
+    note_parts_after_pass(parts_before);
   }
   if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
   if (config_.cleaner.edge_pass && edge_pass_.end == "no_way_to_dock" && !OutOfTime()) {

@@ -10,18 +10,6 @@ namespace meander::planner {
 AxisWallTracker::AxisWallTracker(const AxisWallOptions& options, double axes_heading, WallSide side)
     : options_(options), axes_heading_(axes_heading), side_(side) {}
 
-RangeScan AxisWallTracker::WallSideBeams(const RangeScan& scan) const {
-  RangeScan out;
-  out.stamp = scan.stamp;
-  for (const RangeReading& r : scan.readings) {
-    const double b = WrapAngle(r.bearing);
-    if ((b > 0.0) != (side_ == WallSide::kLeft)) continue;
-    if (std::abs(std::sin(b)) < std::sin(kPi / 4)) continue;
-    out.readings.push_back(r);
-  }
-  return out;
-}
-
 std::optional<localization::WallLine> AxisWallTracker::Update(const Pose2& estimate, const RangeScan& scan,
                                                               double travelled) {
   // The beam straight to the wall side: the wall beside the body, not a corner ahead.
@@ -29,7 +17,8 @@ std::optional<localization::WallLine> AxisWallTracker::Update(const Pose2& estim
   const RangeReading* side = nullptr;
   for (const RangeReading& r : scan.readings)
     if (std::abs(AngleDiff(r.bearing, side_bearing)) < 0.05) side = &r;
-  const int axis = int(std::lround((estimate.theta - axes_heading_) / (kPi / 2)));
+  // Which of the four axes, 0-3: a heading that crosses ±π stays on the same one.
+  const int axis = int(((std::lround(WrapAngle(estimate.theta - axes_heading_) / (kPi / 2)) % 4) + 4) % 4);
   const double axis_heading = axes_heading_ + axis * (kPi / 2);
   if (!side || !side->hit || side->range > options_.max_range ||
       std::abs(AngleDiff(estimate.theta, axis_heading)) > options_.heading_tolerance) {

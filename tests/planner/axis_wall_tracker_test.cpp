@@ -90,5 +90,20 @@ TEST(AxisWallTracker, AStepInTheWallStartsAStretchThatSettlesFirst) {
   EXPECT_EQ(first_after_step, 130);  // a new stretch at the step, settled 0.3 m later
 }
 
+TEST(AxisWallTracker, AHeadingThatCrossesPiStaysOnItsStretch) {
+  // Heading -x along a wall on its left (y = -0.2), the estimate's heading flipping between
+  // pi - 0.01 and -pi + 0.01 from one scan to the next: the same axis, one stretch.
+  AxisWallTracker tracker(AxisWallOptions{}, 0.0, WallSide::kLeft);
+  localization::WallLine wall;
+  wall.point = {0.0, -0.2};
+  int first_line = -1;
+  for (int step = 0; step < 60 && first_line < 0; ++step) {
+    const double theta = step % 2 == 0 ? kPi - 0.01 : -kPi + 0.01;
+    const Pose2 at(-0.01 * step, 0.0, theta);
+    if (tracker.Update(at, ScanOfWall(at, wall), 0.01 * step)) first_line = step;
+  }
+  EXPECT_EQ(first_line, 30);
+}
+
 }  // namespace
 }  // namespace meander::planner

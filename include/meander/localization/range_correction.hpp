@@ -26,6 +26,10 @@ struct WallLine {
 // at the robot centre (RangeReading::range is measured from the centre).
 double ExpectedRange(const Pose2& pose, double bearing, const WallLine& wall, double range_max);
 
+// The beams of `scan` on one side of the heading (left: bearings in (0, π)), roughly perpendicular
+// to it (|sin bearing| at least sin 45°): the beams that see the wall a lane follows (§3.4).
+RangeScan WallSideBeams(const RangeScan& scan, bool left);
+
 // Adds Σ_beams −½((r − r̂_i)/σ_R)² to log_weights[i] for every reading with hit == true and a
 // finite range. Other readings are ignored (the caller passes only the beams on the wall side,
 // §3.4), and so is, when gate > 0, a reading further than gate from the one expected at the

@@ -45,7 +45,9 @@ class AxisWallTracker {
   std::optional<localization::WallLine> Update(const Pose2& estimate, const RangeScan& scan, double travelled);
 
   // The beams of `scan` on the wall side, roughly perpendicular to the heading (as the first lane's, §3.4).
-  RangeScan WallSideBeams(const RangeScan& scan) const;
+  RangeScan WallSideBeams(const RangeScan& scan) const {
+    return localization::WallSideBeams(scan, side_ == WallSide::kLeft);
+  }
 
  private:
   AxisWallOptions options_;
