@@ -276,9 +276,10 @@ struct ApartmentCleanerOptions {
   // the estimate as a line in exactly that direction (planner/axis_wall_tracker.hpp, §3.4's wall
   // correction): the pass's heading held by the walls where there is no map to home against.
   // Assumes walls at right angles (off: no such assumption). Measured (session 25, min-warping,
-  // seeds 1-5): with edge_pass_first every studio pass closed its loop (2 of 5 ended at the bump
-  // limit without), but the position still drifted 0.65 m and 4 of 15 runs docked; after the
-  // parts, coverage -0.5 ... +0.3 points, two passes ended at the bump limit (none without). Off.
+  // seeds 1-5): with edge_pass_first, 11 of 15 passes still ended at the bump limit, the position
+  // drifting 0.65 m where the heading held, and 2 of 15 runs docked; after the parts (measured
+  // before the tracker's ±pi fix), coverage -0.5 ... +0.3 points, two passes ended at the bump
+  // limit (none without). Off.
   bool edge_wall_axes = false;
   double edge_axes_tolerance = 0.2;  // [rad]
   // [m^2] with the edge pass and parts_after_edge_pass, the parts before the pass are only those
