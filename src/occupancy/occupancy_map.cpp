@@ -26,6 +26,12 @@ OccupancyMap::OccupancyMap(const OccupancyMapOptions& options)
     : options_(options), impl_(std::make_unique<Impl>(options)) {}
 OccupancyMap::~OccupancyMap() = default;
 OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
+
+OccupancyMap OccupancyMap::Clone() const {
+  OccupancyMap copy(options_);
+  copy.impl_ = std::make_unique<Impl>(*impl_);  // OcTree's copy: nodes, sensor model, clamping
+  return copy;
+}
 OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
 
 void OccupancyMap::InsertScan(const Pose2& pose, const RangeScan& scan) {

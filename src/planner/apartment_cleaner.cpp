@@ -15,6 +15,7 @@
 #include "meander/planner/edge_band.hpp"
 #include "meander/planner/uncleaned_slivers.hpp"
 #include "meander/planner/footprint_checker.hpp"
+#include "meander/planner/loop_correction.hpp"
 #include "meander/planner/map_likelihood_field.hpp"
 #include "meander/planner/part_ranking.hpp"
 #include "meander/planner/transit_cost_map.hpp"
@@ -106,6 +107,8 @@ void ApartmentCleaner::NoteEstimate() {
   if (estimated_path_.size() == 1 || est.DistanceTo(last_mark_) >= config_.cleaner.scan_spacing) {
     // The body was here and felt no bump: its disk is free space (at the estimate).
     occupancy_.MarkTraversed(est.position(), config_.robot.radius());
+    if (pass_log_)
+      pass_log_->drawings.push_back({PassDrawing::Kind::kTraversed, estimated_path_.size() - 1, est, {}});
     last_mark_ = est;
   }
 }
@@ -124,8 +127,10 @@ void ApartmentCleaner::Cycle(const std::function<void(const CleanerStatus&)>& on
     // off-centre is somewhere within +-25 degrees of it): remembered for the candidates only.
     const Pose2 est = filter_.Estimate();
     const double r = config_.robot.radius() + 0.5 * config_.cleaner.belief_resolution;
-    for (double db : {0.0, DegToRad(25.0), -DegToRad(25.0)})
+    for (double db : {0.0, DegToRad(25.0), -DegToRad(25.0)}) {
       contacts_.push_back(est.position() + r * Eigen::Vector2d(std::cos(est.theta + db), std::sin(est.theta + db)));
+      if (pass_log_) pass_log_->contact_path_index.push_back(estimated_path_.size());  // NoteEstimate's pose below
+    }
   }
   NoteEstimate();
   AbsorbNewNodes();
@@ -280,8 +285,14 @@ void ApartmentCleaner::UpdateOnTheWay(double moved, double* since_scan, double* 
     *since_scan = 0.0;
     const RangeScan scan = robot_.ReadRanges();
     // Against the map as it was before this scan: a scan matched against itself says nothing.
-    if (config_.cleaner.corrections && config_.cleaner.map_correction) CorrectAgainstMap(scan);
-    if (config_.cleaner.edge_map_updates || status_.mode != CleanerMode::kEdge) occupancy_.InsertScan(filter_.Estimate(), scan);
+    if (config_.cleaner.corrections && config_.cleaner.map_correction &&
+        (config_.cleaner.edge_map_correction || status_.mode != CleanerMode::kEdge))
+      CorrectAgainstMap(scan);
+    if (config_.cleaner.edge_map_updates || status_.mode != CleanerMode::kEdge) {
+      occupancy_.InsertScan(filter_.Estimate(), scan);
+      if (pass_log_)
+        pass_log_->drawings.push_back({PassDrawing::Kind::kScan, estimated_path_.size(), filter_.Estimate(), scan});
+    }
   }
   if (config_.cleaner.corrections && *since_correction >= config_.cleaner.transit_correction_distance) {
     *since_correction = 0.0;
@@ -405,7 +416,16 @@ void ApartmentCleaner::EdgePass(
   std::vector<Eigen::Vector2d> reverse_trail(1, start);
   const WallLoopResult loop = FollowWallLoop(side, config_.cleaner.edge_loop_departure,
                                              config_.cleaner.edge_pass_length, meet,
-                                             reverse ? &reverse_trail : &edge_trail_, on_cycle);
+                                             reverse ? &reverse_trail : &edge_trail_, on_cycle,
+                                             !reverse && config_.cleaner.edge_loop_closure);
+  if (!reverse) {
+    edge_pass_.loop_references = loop.loop_references;
+    edge_pass_.loop_matched = loop.loop_matched;
+    edge_pass_.loop_match_travel_m = loop.loop_match_travel_m;
+    edge_pass_.loop_best_share = loop.loop_best_share;
+    edge_pass_.loop_correction_m = loop.loop_correction_m;
+    edge_pass_.loop_correction_rad = loop.loop_correction_rad;
+  }
   const std::vector<Eigen::Vector2d>& trail = reverse ? reverse_trail : edge_trail_;
   wall_trails_.insert(wall_trails_.end(), trail.begin(), trail.end());
   (reverse ? edge_pass_.reverse_length_m : edge_pass_.length_m) = loop.travelled;
@@ -416,7 +436,8 @@ void ApartmentCleaner::EdgePass(
 
 ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
     WallSide side, double departure, double max_length, const std::vector<Eigen::Vector2d>& meet,
-    std::vector<Eigen::Vector2d>* trail, const std::function<void(const CleanerStatus&)>& on_cycle) {
+    std::vector<Eigen::Vector2d>* trail, const std::function<void(const CleanerStatus&)>& on_cycle,
+    bool close_by_views) {
   WallFollower follower(config_.wall_follower, config_.robot.radius(), config_.robot.half_axle, robot_.CycleTime(), side);
   const Eigen::Vector2d start = filter_.Estimate().position();
   double travelled = 0.0, since_scan = 0.0, since_correction = 0.0;
@@ -430,10 +451,17 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
   axis_options.heading_tolerance = config_.cleaner.edge_axes_tolerance;
   AxisWallTracker axis_walls(axis_options, dock_.theta, side);
   int since_axis_correction = 0;
+  std::optional<StartStretchMatcher> matcher;
+  WallLoopResult r;
+  if (close_by_views) {
+    matcher.emplace(config_.loop_closure);
+    BeginPassLog();
+  }
+  const size_t trail_begin = trail ? trail->size() : 0;
   while (!OutOfTime() && travelled < max_length && bumps <= config_.cleaner.edge_pass_bumps) {
     const RangeScan scan = robot_.ReadRanges();
     const WheelOdometry odo = robot_.Step(follower.Step(scan, bumped));
-    filter_.Predict(odo, filter_.options().k_odo);
+    filter_.Predict(odo, config_.cleaner.edge_k_odo >= 0.0 ? config_.cleaner.edge_k_odo : filter_.options().k_odo);
     if (config_.cleaner.edge_wall_axes && config_.cleaner.corrections &&
         ++since_axis_correction >= filter_.options().range_correction_interval) {
       since_axis_correction = 0;
@@ -473,7 +501,28 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
     // Round the loop: back near the start, then on past it by edge_loop_overlap (the stretch
     // just before the start, a corner usually, is cleaned too).
     if (departed && from_start < config_.cleaner.edge_loop_radius && closed_at < 0.0) closed_at = travelled;
-    if (closed_at >= 0.0 && travelled > closed_at + config_.cleaner.edge_loop_overlap) break;
+    if (matcher && matcher->WantsView(travelled, filter_.Estimate())) {
+      const homing::View view = robot_.CaptureView();
+      const Pose2 before = filter_.Estimate();
+      if (view.image)
+        if (const std::optional<StretchMatch> m =
+                matcher->Add(*view.image, before, travelled, estimated_path_.size() - 1)) {
+          CloseLoopAt(*m, trail, trail_begin);
+          const Pose2 after = filter_.Estimate();
+          r.loop_matched = true;
+          r.loop_match_travel_m = m->travelled;
+          r.loop_correction_m = before.DistanceTo(after);
+          r.loop_correction_rad = std::abs(AngleDiff(after.theta, before.theta));
+          // Back at the start, truly: on by edge_loop_overlap from the match.
+          closed_at = travelled;
+        }
+    }
+    // The estimate back at the start while the views have not seen it yet: the estimate may be
+    // ahead of the body by as much as the drift's reach, so the pass goes on that much further.
+    const double wait = matcher && !matcher->matched() && matcher->references() >= 2
+                            ? std::min(matcher->Reach(closed_at), matcher->max_wait())
+                            : 0.0;
+    if (closed_at >= 0.0 && travelled > closed_at + config_.cleaner.edge_loop_overlap + wait) break;
     const Eigen::Vector2d here = filter_.Estimate().position();
     if (trail && (trail->empty() || (here - trail->back()).norm() >= 0.1)) trail->push_back(here);
     if (departed && std::any_of(meet.begin(), meet.end(), [&](const Eigen::Vector2d& p) {
@@ -488,7 +537,11 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
     }
   }
   bumped_ = bumped;
-  WallLoopResult r;
+  pass_log_.reset();
+  if (matcher) {
+    r.loop_references = matcher->references();
+    r.loop_best_share = matcher->best_share() < 1e8 ? matcher->best_share() : -1.0;
+  }
   r.travelled = travelled;
   r.bumps = bumps;
   r.wedges = wedges;
@@ -603,8 +656,69 @@ void ApartmentCleaner::MarkContact(double bearing) {
   const double r = config_.robot.radius() + 0.5 * config_.occupancy.resolution;
   for (double db : {0.0, DegToRad(25.0), -DegToRad(25.0)}) {
     const double a = est.theta + bearing + db;
-    occupancy_.MarkContact(est.position() + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    const Eigen::Vector2d point = est.position() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+    occupancy_.MarkContact(point);
+    if (pass_log_)
+      pass_log_->drawings.push_back({PassDrawing::Kind::kContact, estimated_path_.size(), Pose2(point.x(), point.y(), 0.0), {}});
   }
+}
+
+void ApartmentCleaner::BeginPassLog() {
+  pass_log_ = std::make_unique<PassLog>();
+  pass_log_->path_begin = estimated_path_.size();
+  pass_log_->contacts_begin = contacts_.size();
+  pass_log_->occupancy_before = occupancy_.Clone();
+  pass_log_->cleaned_before = std::make_unique<occupancy::PortCoverage>(*cleaned_);
+  pass_log_->fine_cleaned_before = std::make_unique<occupancy::PortCoverage>(*fine_cleaned_);
+}
+
+void ApartmentCleaner::CloseLoopAt(const StretchMatch& match, std::vector<Eigen::Vector2d>* trail, size_t trail_begin) {
+  PassLog& log = *pass_log_;
+  if (match.record < log.path_begin || estimated_path_.size() <= log.path_begin) return;
+  const std::vector<Pose2> drawn(estimated_path_.begin() + std::ptrdiff_t(log.path_begin), estimated_path_.end());
+  const std::vector<Pose2> corrected =
+      SpreadLoopCorrection(drawn, match.record - log.path_begin, match.pose, config_.robot.half_axle);
+  // The rigid move of each pose, for what was drawn with it.
+  std::vector<Pose2> move(drawn.size());
+  for (size_t i = 0; i < drawn.size(); ++i) move[i] = corrected[i] * drawn[i].inverse();
+  const auto move_of = [&](size_t path_index) -> const Pose2& {
+    return move[std::min(path_index < log.path_begin ? 0 : path_index - log.path_begin, move.size() - 1)];
+  };
+  // The maps as they were at the pass's start, and the pass drawn again in its order.
+  occupancy_ = log.occupancy_before.Clone();
+  cleaned_ = std::make_unique<occupancy::PortCoverage>(*log.cleaned_before);
+  fine_cleaned_ = std::make_unique<occupancy::PortCoverage>(*log.fine_cleaned_before);
+  for (size_t i = 0; i < drawn.size(); ++i) {
+    estimated_path_[log.path_begin + i] = corrected[i];
+    cleaned_->AddPose(corrected[i]);
+    fine_cleaned_->AddPose(corrected[i]);
+  }
+  for (const PassDrawing& d : log.drawings) {
+    const Pose2& m = move_of(d.path_index);
+    switch (d.kind) {
+      case PassDrawing::Kind::kScan: occupancy_.InsertScan(m * d.pose, d.scan); break;
+      case PassDrawing::Kind::kTraversed: occupancy_.MarkTraversed(m.Transform(d.pose.position()), config_.robot.radius()); break;
+      case PassDrawing::Kind::kContact: occupancy_.MarkContact(m.Transform(d.pose.position())); break;
+    }
+  }
+  for (size_t k = log.contacts_begin; k < contacts_.size(); ++k)
+    contacts_[k] = move_of(log.contact_path_index[k - log.contacts_begin]).Transform(contacts_[k]);
+  if (trail) {
+    trail->resize(std::min(trail->size(), trail_begin));
+    for (const Pose2& p : corrected)
+      if (trail->empty() || (p.position() - trail->back()).norm() >= 0.1) trail->push_back(p.position());
+  }
+  last_mark_ = move.back() * last_mark_;
+  // The cloud moved with the last pose, and drawn in to the match's precision.
+  const Pose2 now = move.back() * filter_.Estimate();
+  RelocalizationOptions spread = config_.relocalization;
+  spread.position_spread = config_.loop_closure.position_spread;
+  spread.heading_spread = config_.loop_closure.heading_spread;
+  filter_.SetCloud(CloudAround(now, filter_.cloud().size(), spread, rng_));
+  field_ = nullptr;
+  sight_grid_.reset();
+  // Logged on: a later match cannot come (the matcher matches once), but the drawings go on
+  // being logged until the pass ends, harmlessly.
 }
 
 occupancy::OccupancyGrid2D ApartmentCleaner::WithContacts(occupancy::OccupancyGrid2D grid, size_t first) const {

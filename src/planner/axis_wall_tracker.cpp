@@ -27,7 +27,7 @@ std::optional<localization::WallLine> AxisWallTracker::Update(const Pose2& estim
   }
   if (active_ && axis == axis_) {
     const double expected =
-        localization::ExpectedRange(estimate, side->bearing, line_, std::numeric_limits<double>::infinity());
+        localization::ExpectedRange(estimate, side->bearing, seen_, std::numeric_limits<double>::infinity());
     if (std::abs(side->range - expected) <= options_.gate) {
       if (travelled - start_travel_ < options_.settle) return std::nullopt;
       return line_;
@@ -40,6 +40,8 @@ std::optional<localization::WallLine> AxisWallTracker::Update(const Pose2& estim
   const double beam = estimate.theta + side->bearing;
   line_.point = estimate.position() + side->range * Eigen::Vector2d(std::cos(beam), std::sin(beam));
   line_.direction = Eigen::Vector2d(std::cos(axis_heading), std::sin(axis_heading));
+  seen_.point = line_.point;
+  seen_.direction = Eigen::Vector2d(std::cos(estimate.theta), std::sin(estimate.theta));
   return std::nullopt;
 }
 

@@ -56,6 +56,38 @@ TEST(AxisWallTracker, AWallAlongAnAxisHoldsTheHeadingThatOdometryTurns) {
   EXPECT_LT(held, 0.03);
 }
 
+// The estimate starts `heading_error` turned (exact odometry) along a wall on the x axis; the
+// heading error after 3 m with the tracker at `tolerance`.
+double HeadingErrorAfterATurnedStart(double heading_error, double tolerance) {
+  const RobotGeometry geometry{};
+  localization::ParticleFilterOptions o;
+  o.k_odo = 0.006;
+  Pose2 truth(0.0, 0.0, 0.0);
+  localization::ParticleFilter filter(o, geometry, Pose2(0.0, 0.0, heading_error), Rng(5));
+  localization::WallLine wall;
+  wall.point = {0.0, 0.2};
+  AxisWallOptions ao;
+  ao.heading_tolerance = tolerance;
+  AxisWallTracker tracker(ao, 0.0, WallSide::kLeft);
+  for (int step = 1; step <= 300; ++step) {
+    truth.x += 0.01;
+    filter.Predict(0.01, 0.01, o.k_odo);
+    if (step % 10 == 0)
+      if (const auto line = tracker.Update(filter.Estimate(), ScanOfWall(truth, wall), step * 0.01))
+        filter.CorrectRange(tracker.WallSideBeams(ScanOfWall(truth, wall)), *line, filter.step());
+  }
+  return std::abs(AngleDiff(filter.Estimate().theta, truth.theta));
+}
+
+TEST(AxisWallTracker, AHeadingAlreadyOffByMoreThanTheGateAllowsIsStillBroughtBack) {
+  // 0.3 rad over the 0.3 m a stretch settles in is 9 cm, beyond the 4 cm gate: gated on the axis
+  // line, every stretch restarted before it corrected. Gated on the line as the estimate sees it,
+  // the wall brings the heading back.
+  const double error = HeadingErrorAfterATurnedStart(0.3, 0.6);
+  std::printf("heading error after 3 m from a start 0.3 rad off: %.3f rad\n", error);
+  EXPECT_LT(error, 0.05);
+}
+
 TEST(AxisWallTracker, AWallOffTheAxesNeverCorrects) {
   // 0.5 rad off the axes: beyond the tolerance, the tracker gives no line.
   AxisWallTracker tracker(AxisWallOptions{}, 0.0, WallSide::kLeft);

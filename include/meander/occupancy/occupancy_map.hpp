@@ -64,6 +64,9 @@ class OccupancyMap {
   OccupancyMap& operator=(OccupancyMap&&) noexcept;
 
   const OccupancyMapOptions& options() const { return options_; }
+  // An independent copy (the octree and its counts): a state to go back to, when what was
+  // inserted since must be inserted again at other poses (the edge pass's loop closure).
+  OccupancyMap Clone() const;
 
   // Integrates one scan taken at the estimated pose (readings are in the robot frame, ranges from
   // the robot centre).

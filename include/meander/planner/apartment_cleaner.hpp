@@ -37,6 +37,7 @@
 #include "meander/planner/path_follower.hpp"
 #include "meander/planner/relocalization.hpp"
 #include "meander/planner/retrace.hpp"
+#include "meander/planner/start_stretch_matcher.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/transit_planner.hpp"
 #include "meander/planner/wall_follower.hpp"
@@ -281,6 +282,14 @@ struct ApartmentCleanerOptions {
   // before the tracker's ±pi fix), coverage -0.5 ... +0.3 points, two passes ended at the bump
   // limit (none without). Off.
   bool edge_wall_axes = false;
+  // Loop closure of the edge pass by its views (planner/start_stretch_matcher.hpp): the pass
+  // keeps views of its first metre along the dock's wall; when it drives that stretch again,
+  // the match tells where it truly is by the start's estimate, the correction is spread back along
+  // the pass by wheel travel (planner/loop_correction.hpp), and what the pass drew in the robot's
+  // maps (cleaned floor, range scans, traversed disks, bumper contacts) is drawn again at the
+  // corrected poses. The loop then counts as closed at the match, not when the drifted estimate
+  // happens to come near the start. Needs images (min-warping); without them nothing changes.
+  bool edge_loop_closure = false;
   double edge_axes_tolerance = 0.2;  // [rad]
   // [m^2] with the edge pass and parts_after_edge_pass, the parts before the pass are only those
   // worth this much (0: objective.min_gain, one round as before); the small ones come after it,
@@ -323,6 +332,16 @@ struct ApartmentCleanerOptions {
   // min-warping, seed 5: 7.1 m off the dock with, 0.08 m without; but over 10 seeds, with the cross
   // landmarks, 89.3 % and 7 docked against 90.7 % and 9 with). On by default.
   bool edge_map_updates = true;
+  // The correction against the robot's own map (map_correction) on the edge pass as well. Off:
+  // the pass predicts from odometry (and the axis walls, edge_wall_axes) alone, and does not
+  // follow the walls it drew itself at a drifting estimate.
+  bool edge_map_correction = true;
+  // [per m of wheel travel] k_odo of the prediction on the edge and island passes (< 0: the
+  // filter's, §3.2). The paper's k_odo spreads the cloud for corrections every 0.1 m; on a pass
+  // with none for metres its heading spread reaches 0.8 rad after 5 m, and the cloud's MEAN then
+  // travels about a fifth less than the body (the mean of headings spread that wide is a shorter
+  // vector). 0: the cloud moves as one pose, dead reckoning with the learned wheel scale.
+  double edge_k_odo = -1.0;
   // [m] with the edge pass on, floor this near an obstacle of the belief map is no part's gain
   // (EdgePassBand): the pass's port reaches 0.02-0.32 m from the wall it follows, so a part
   // chasing that band (two-lane parts along walls, each a transit) cleans it twice. 0: parts
@@ -448,6 +467,9 @@ struct ApartmentCleanerOptions {
     v("first_round_min_gain", first_round_min_gain, 0.0, 1000.0, "with the edge pass and parts_after_edge_pass: before the pass only parts worth this much, the small ones after it [m^2] (0: objective.min_gain, no split)");
     v("edge_wall_axes", edge_wall_axes, "on the edge pass, straight walls beside the body heading near the dock wall's axes correct the estimate as lines along those axes (off; assumes walls at right angles)");
     v("edge_axes_tolerance", edge_axes_tolerance, 0.01, 0.7, "edge_wall_axes: the estimate heads this near an axis [rad] (0.2)");
+    v("edge_map_correction", edge_map_correction, "with map_correction, also on the edge pass (on)");
+    v("edge_k_odo", edge_k_odo, -1.0, 1.0, "k_odo of the prediction on the edge passes (-1: the filter's)");
+    v("edge_loop_closure", edge_loop_closure, "close the edge pass's loop by its views of the start stretch and redraw the pass at the corrected poses (off; min-warping only)");
     v("edge_pass_first", edge_pass_first, "the edge pass right after part 0, before the other parts (off: after them)");
     v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
@@ -469,6 +491,7 @@ struct ApartmentCleanerConfig {
   WallFollowerOptions wall_follower;
   localization::WheelCalibrationOptions wheel_calibration;
   RelocalizationOptions relocalization;
+  StartStretchOptions loop_closure;
   ApartmentCleanerOptions cleaner;
 };
 
@@ -542,6 +565,13 @@ struct EdgePassRecord {
   double island_length_m = 0.0;
   int island_bumps = 0;
   double parts_after_gain_m2 = 0.0;  // [m^2] what they cleaned by the robot's account
+  // The loop closure by the start stretch's views (ApartmentCleanerOptions::edge_loop_closure).
+  int loop_references = 0;         // reference views kept (0: not run, or no images)
+  bool loop_matched = false;       // the start stretch was recognised
+  double loop_match_travel_m = 0.0;  // [m] of the pass at the match
+  double loop_best_share = -1.0;   // the best view distance / scale of any check (-1: no check)
+  double loop_correction_m = 0.0;  // [m] how far the estimate moved at the match
+  double loop_correction_rad = 0.0;  // [rad] how far it turned
 };
 
 // How the final sweeps over the leftovers went (by the robot's own account; SweepUp after the
@@ -670,10 +700,22 @@ class ApartmentCleaner {
     int bumps = 0;
     int wedges = 0;
     std::string end;  // as EdgePassRecord::end
+    // The loop closure by views (close_by_views), as EdgePassRecord::loop_*.
+    int loop_references = 0;
+    bool loop_matched = false;
+    double loop_match_travel_m = 0.0, loop_best_share = -1.0, loop_correction_m = 0.0, loop_correction_rad = 0.0;
   };
+  // close_by_views: the loop closure by the start stretch's views (edge_loop_closure).
   WallLoopResult FollowWallLoop(WallSide side, double departure, double max_length,
                                 const std::vector<Eigen::Vector2d>& meet, std::vector<Eigen::Vector2d>* trail,
-                                const std::function<void(const CleanerStatus&)>& on_cycle);
+                                const std::function<void(const CleanerStatus&)>& on_cycle,
+                                bool close_by_views = false);
+  // The edge pass's loop closure: what the pass draws into the robot's maps from here on is
+  // logged (BeginPassLog), and at a match of its start stretch (CloseLoopAt) the maps go back to
+  // their state at the pass's start and the pass is drawn again at the corrected poses; the
+  // trail (may be null) is rebuilt from index trail_begin, the filter's cloud moved.
+  void BeginPassLog();
+  void CloseLoopAt(const StretchMatch& match, std::vector<Eigen::Vector2d>* trail, size_t trail_begin);
   // Passes round the islands of the belief no wall loop went round yet (island_passes).
   void IslandPasses(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
   void EdgePass(const PlanTo& plan_to,
@@ -760,6 +802,23 @@ class ApartmentCleaner {
   double last_search_at_ = -1e9;               // [m] way_travelled_ at the last search
   double search_spacing_now_;                  // [m] search_spacing, doubled after each fruitless search
   std::vector<RelocalizationRecord> relocalization_records_;
+  // What the edge pass drew since BeginPassLog, in order, at the estimate of the time.
+  struct PassDrawing {
+    enum class Kind { kScan, kTraversed, kContact };
+    Kind kind;
+    size_t path_index;        // estimated_path_ index of the pose it goes with
+    Pose2 pose;               // the estimate (kScan) or the point (kTraversed, kContact: x, y)
+    RangeScan scan;           // kScan
+  };
+  struct PassLog {
+    size_t path_begin = 0;      // estimated_path_ index of the pass's first pose
+    size_t contacts_begin = 0;  // contacts_ index
+    std::vector<PassDrawing> drawings;
+    std::vector<size_t> contact_path_index;  // per contacts_ entry from contacts_begin
+    occupancy::OccupancyMap occupancy_before;
+    std::unique_ptr<occupancy::PortCoverage> cleaned_before, fine_cleaned_before;
+  };
+  std::unique_ptr<PassLog> pass_log_;  // null: nothing logged
   EdgePassRecord edge_pass_;
   std::vector<RetraceSpan> retrace_spans_;  // stretches of estimated_path_ driven as retraces
   SweepRecord sweeps_;  // the final sweeps (both runs of SweepUp after an edge pass add up)

@@ -56,7 +56,13 @@ class AxisWallTracker {
   bool active_ = false;
   int axis_ = 0;               // which of the four axes the stretch runs along
   double start_travel_ = 0.0;  // [m]
-  localization::WallLine line_;
+  localization::WallLine line_;  // the stretch's axis line: what the estimate is corrected against
+  // The stretch's line as the estimate sees it: through the same anchor, in the direction the
+  // estimate headed there. A straight wall stays on it whatever the estimate's heading error (a
+  // wall seen from a turned estimate is a turned line), so that an error larger than
+  // gate / settle does not restart the stretch before it could correct it (session 26: gated on
+  // the axis line, 0.3 rad of error left every stretch within 0.3 m, and the heading ran off).
+  localization::WallLine seen_;
 };
 
 }  // namespace meander::planner
