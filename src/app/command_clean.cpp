@@ -155,7 +155,9 @@ void RegisterCleanCommand(CLI::App& app) {
                          "the dock (" + Fixed(c.dock.x, 3) + ", " + Fixed(c.dock.y, 3) +
                              ") is not a collision-free robot position");
     }
-    const auto renderer = MakeRendererFor(clean->homing, config, plan);
+    // The edge pass's loop closure compares views whatever the homing method (a camera is on
+    // the robot; the noise model only needs no images for its homing).
+    const auto renderer = MakeRendererFor(clean->homing, config, plan, config.cleaner.edge_loop_closure);
     io::EnsureDirectory(flags->out);
 
     if (!clean->decisions.empty()) io::EnsureDirectory(clean->decisions);
@@ -309,12 +311,12 @@ void RegisterCleanCommand(CLI::App& app) {
         {"island_passes_m", r.edge_pass.island_length_m},
         {"island_passes_bumps", r.edge_pass.island_bumps},
         {"parts_after_edge_pass_m2", r.edge_pass.parts_after_gain_m2},
-        {"edge_loop_references", r.edge_pass.loop_references},
-        {"edge_loop_matched", r.edge_pass.loop_matched},
-        {"edge_loop_match_travel_m", r.edge_pass.loop_match_travel_m},
-        {"edge_loop_best_share", r.edge_pass.loop_best_share},
-        {"edge_loop_correction_m", r.edge_pass.loop_correction_m},
-        {"edge_loop_correction_rad", r.edge_pass.loop_correction_rad},
+        {"edge_loop_references", r.edge_pass.loop_closure.references},
+        {"edge_loop_matched", r.edge_pass.loop_closure.matched},
+        {"edge_loop_match_travel_m", r.edge_pass.loop_closure.match_travel_m},
+        {"edge_loop_best_share", r.edge_pass.loop_closure.best_share},
+        {"edge_loop_correction_m", r.edge_pass.loop_closure.correction_m},
+        {"edge_loop_correction_rad", r.edge_pass.loop_closure.correction_rad},
         {"sweeps",
          {{"count", r.sweeps.sweeps},
           {"fruitless", r.sweeps.fruitless},
@@ -385,12 +387,12 @@ void RegisterCleanCommand(CLI::App& app) {
     if (r.edge_pass.reverse_end != "not run")
       sum << "; the other way round from the dock: " << Fixed(r.edge_pass.reverse_length_m, 1) << " m, "
           << r.edge_pass.reverse_bumps << " bumps, ended: " << r.edge_pass.reverse_end;
-    if (r.edge_pass.loop_references > 0)
+    if (r.edge_pass.loop_closure.references > 0)
       sum << "; loop closure by its start's views: "
-          << (r.edge_pass.loop_matched ? "matched after " + Fixed(r.edge_pass.loop_match_travel_m, 1) + " m, the estimate moved " +
-                                             Fixed(r.edge_pass.loop_correction_m, 2) + " m and " +
-                                             Fixed(r.edge_pass.loop_correction_rad, 2) + " rad"
-                                       : "no match (nearest view " + Fixed(r.edge_pass.loop_best_share, 2) + " of the stretch's scale)");
+          << (r.edge_pass.loop_closure.matched ? "matched after " + Fixed(r.edge_pass.loop_closure.match_travel_m, 1) + " m, the estimate moved " +
+                                             Fixed(r.edge_pass.loop_closure.correction_m, 2) + " m and " +
+                                             Fixed(r.edge_pass.loop_closure.correction_rad, 2) + " rad"
+                                       : "no match (nearest view " + Fixed(r.edge_pass.loop_closure.best_share, 2) + " of the stretch's scale)");
     if (r.edge_pass.islands >= 0)
       sum << "; round " << r.edge_pass.islands << " islands it never went round (" << r.edge_pass.island_closed
           << " loops closed), " << Fixed(r.edge_pass.island_length_m, 1) << " m, " << r.edge_pass.island_bumps << " bumps";

@@ -54,8 +54,8 @@ eval::HomingFactory MakeHomingFactory(const std::string& name, const AppConfig& 
 }
 
 std::unique_ptr<world::PanoramicRenderer> MakeRendererFor(const std::string& homing, const AppConfig& config,
-                                                          const world::FloorPlan& plan) {
-  if (!HomingNeedsImages(homing)) return nullptr;
+                                                          const world::FloorPlan& plan, bool camera_anyway) {
+  if (!HomingNeedsImages(homing) && !camera_anyway) return nullptr;
   world::RendererOptions options = config.renderer;
   options.camera_height = config.robot.camera_height;
   return std::make_unique<world::PanoramicRenderer>(plan, options);

@@ -27,9 +27,10 @@ eval::PartExperimentConfig MakePartExperimentConfig(const AppConfig& config, con
 eval::HomingFactory MakeHomingFactory(const std::string& name, const AppConfig& config,
                                       const std::string& field = "--homing");
 bool HomingNeedsImages(const std::string& name);
-// A renderer for the plan when the homing method needs images, else null.
+// A renderer for the plan when the homing method needs images (or camera_anyway), else null.
 std::unique_ptr<world::PanoramicRenderer> MakeRendererFor(const std::string& homing, const AppConfig& config,
-                                                          const world::FloorPlan& plan);
+                                                          const world::FloorPlan& plan,
+                                                          bool camera_anyway = false);
 
 // The regime names of the command line: alternate|fb|fbc, or the selector's own names.
 std::string RegimeFromArgument(const std::string& arg, const std::string& field = "--regime");

@@ -29,10 +29,10 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   auto audited = std::make_unique<AuditedHoming>(make_homing(robot.captures(), seed), robot.captures());
   AuditedHoming& audit = *audited;
   std::unique_ptr<homing::HomingMethod> homing = std::move(audited);
-  if (homing->NeedsImages()) {
-    if (!renderer) throw std::invalid_argument("RunCleaning: the homing method needs a renderer");
+  if (homing->NeedsImages() && !renderer) throw std::invalid_argument("RunCleaning: the homing method needs a renderer");
+  // Images also for the edge pass's loop closure, whatever the homing method.
+  if (renderer && (homing->NeedsImages() || config.cleaner.cleaner.edge_loop_closure))
     robot.SetCamera([renderer](const Pose2& pose) { return renderer->Render(pose); });
-  }
   r.floor = ComputeCleanableFloor(plan, config.dock, config.coverage);
   const occupancy::GridGeometry g = r.floor.geometry;
   r.true_cleaned = std::make_unique<occupancy::PortCoverage>(g, config.coverage.port_width);

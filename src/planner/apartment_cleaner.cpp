@@ -418,14 +418,7 @@ void ApartmentCleaner::EdgePass(
                                              config_.cleaner.edge_pass_length, meet,
                                              reverse ? &reverse_trail : &edge_trail_, on_cycle,
                                              !reverse && config_.cleaner.edge_loop_closure);
-  if (!reverse) {
-    edge_pass_.loop_references = loop.loop_references;
-    edge_pass_.loop_matched = loop.loop_matched;
-    edge_pass_.loop_match_travel_m = loop.loop_match_travel_m;
-    edge_pass_.loop_best_share = loop.loop_best_share;
-    edge_pass_.loop_correction_m = loop.loop_correction_m;
-    edge_pass_.loop_correction_rad = loop.loop_correction_rad;
-  }
+  if (!reverse) edge_pass_.loop_closure = loop.loop_closure;
   const std::vector<Eigen::Vector2d>& trail = reverse ? reverse_trail : edge_trail_;
   wall_trails_.insert(wall_trails_.end(), trail.begin(), trail.end());
   (reverse ? edge_pass_.reverse_length_m : edge_pass_.length_m) = loop.travelled;
@@ -509,10 +502,10 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
                 matcher->Add(*view.image, before, travelled, estimated_path_.size() - 1)) {
           CloseLoopAt(*m, trail, trail_begin);
           const Pose2 after = filter_.Estimate();
-          r.loop_matched = true;
-          r.loop_match_travel_m = m->travelled;
-          r.loop_correction_m = before.DistanceTo(after);
-          r.loop_correction_rad = std::abs(AngleDiff(after.theta, before.theta));
+          r.loop_closure.matched = true;
+          r.loop_closure.match_travel_m = m->travelled;
+          r.loop_closure.correction_m = before.DistanceTo(after);
+          r.loop_closure.correction_rad = std::abs(AngleDiff(after.theta, before.theta));
           // Back at the start, truly: on by edge_loop_overlap from the match.
           closed_at = travelled;
         }
@@ -539,8 +532,8 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
   bumped_ = bumped;
   pass_log_.reset();
   if (matcher) {
-    r.loop_references = matcher->references();
-    r.loop_best_share = matcher->best_share() < 1e8 ? matcher->best_share() : -1.0;
+    r.loop_closure.references = matcher->references();
+    r.loop_closure.best_share = matcher->best_share() < 1e8 ? matcher->best_share() : -1.0;
   }
   r.travelled = travelled;
   r.bumps = bumps;

@@ -8,6 +8,7 @@
 
 #include "meander/core/angles.hpp"
 #include "meander/world/floor_plan_builder.hpp"
+#include "meander/world/panoramic_renderer.hpp"
 
 namespace meander::eval {
 namespace {
@@ -378,6 +379,35 @@ TEST(RunCleaning, TheEdgePassFirstLeavesFewerPartsThatRepeatLess) {
   EXPECT_LT(first.truth.repeated, last.truth.repeated - 0.03);
   EXPECT_GT(first.truth.coverage, last.truth.coverage - 0.01);
   EXPECT_TRUE(first.returned_home);
+}
+
+// The edge pass's loop closure (edge_loop_closure) in a run: with exact odometry the pass comes
+// back to the very views it started with, the match moves the estimate by no more than its own
+// precision, and the pass drawn again at the corrected poses leaves the robot's maps as they were
+// drawn live: the belief's coverage within half a point, the truth's the same.
+TEST(RunCleaning, TheEdgePassRecognisesItsStartAndRedrawsItselfInPlace) {
+  const world::FloorPlan plan = RoomWithSofaAndTable();
+  const world::PanoramicRenderer camera(plan, world::RendererOptions{});
+  auto run = [&](bool closure) {
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+    c.cleaner.cleaner.edge_pass_first = true;
+    c.cleaner.cleaner.edge_loop_closure = closure;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), &camera);
+  };
+  const CleaningRunResult closed = run(true), open = run(false);
+  std::printf("loop closure: matched %d after %.1f m, moved %.3f m %.3f rad, %d references; belief %.4f vs %.4f\n",
+              int(closed.edge_pass.loop_closure.matched), closed.edge_pass.loop_closure.match_travel_m,
+              closed.edge_pass.loop_closure.correction_m, closed.edge_pass.loop_closure.correction_rad,
+              closed.edge_pass.loop_closure.references, closed.belief.coverage, open.belief.coverage);
+  EXPECT_EQ(closed.edge_pass.loop_closure.references, 20);
+  EXPECT_TRUE(closed.edge_pass.loop_closure.matched);
+  EXPECT_GT(closed.edge_pass.loop_closure.match_travel_m, 10.0);  // round the room, not at the start
+  EXPECT_LT(closed.edge_pass.loop_closure.correction_m, 0.04);
+  EXPECT_LT(closed.edge_pass.loop_closure.correction_rad, 0.03);
+  EXPECT_EQ(closed.edge_pass.end, "loop_closed");
+  EXPECT_NEAR(closed.belief.coverage, open.belief.coverage, 0.005);
+  EXPECT_NEAR(closed.truth.coverage, open.truth.coverage, 0.01);
+  EXPECT_EQ(open.edge_pass.loop_closure.references, 0);
 }
 
 }  // namespace

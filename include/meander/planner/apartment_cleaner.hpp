@@ -280,7 +280,10 @@ struct ApartmentCleanerOptions {
   // seeds 1-5): with edge_pass_first, 11 of 15 passes still ended at the bump limit, the position
   // drifting 0.65 m where the heading held, and 2 of 15 runs docked; after the parts (measured
   // before the tracker's ±pi fix), coverage -0.5 ... +0.3 points, two passes ended at the bump
-  // limit (none without). Off.
+  // limit (none without). Those runs had a tracker that could not correct a heading already off
+  // by more than 0.13 rad (fixed in session 26: the gate on the line as the estimate sees it);
+  // with the fix, tolerance 0.6 and the loop closure below, the studio's passes came back 0.01-0.43
+  // rad off after 32 m, against 0.5-1.6 rad without the fix. Off.
   bool edge_wall_axes = false;
   // Loop closure of the edge pass by its views (planner/start_stretch_matcher.hpp): the pass
   // keeps views of its first metre along the dock's wall; when it drives that stretch again,
@@ -288,7 +291,10 @@ struct ApartmentCleanerOptions {
   // the pass by wheel travel (planner/loop_correction.hpp), and what the pass drew in the robot's
   // maps (cleaned floor, range scans, traversed disks, bumper contacts) is drawn again at the
   // corrected poses. The loop then counts as closed at the match, not when the drifted estimate
-  // happens to come near the start. Needs images (min-warping); without them nothing changes.
+  // happens to come near the start. Needs the camera's images: `meander clean` renders them for
+  // it whatever the homing method; a robot without a camera changes nothing. Measured (session
+  // 26, seeds 1-5, with the settings of configs/edge_pass_first.yaml): every pass of 15 knew its
+  // start at its first return, 31-103 m on; docs/RESULTS.md has the runs. Off.
   bool edge_loop_closure = false;
   double edge_axes_tolerance = 0.2;  // [rad]
   // [m^2] with the edge pass and parts_after_edge_pass, the parts before the pass are only those
@@ -469,7 +475,7 @@ struct ApartmentCleanerOptions {
     v("edge_axes_tolerance", edge_axes_tolerance, 0.01, 0.7, "edge_wall_axes: the estimate heads this near an axis [rad] (0.2)");
     v("edge_map_correction", edge_map_correction, "with map_correction, also on the edge pass (on)");
     v("edge_k_odo", edge_k_odo, -1.0, 1.0, "k_odo of the prediction on the edge passes (-1: the filter's)");
-    v("edge_loop_closure", edge_loop_closure, "close the edge pass's loop by its views of the start stretch and redraw the pass at the corrected poses (off; min-warping only)");
+    v("edge_loop_closure", edge_loop_closure, "close the edge pass's loop by its views of the start stretch and redraw the pass at the corrected poses (off)");
     v("edge_pass_first", edge_pass_first, "the edge pass right after part 0, before the other parts (off: after them)");
     v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
@@ -566,12 +572,7 @@ struct EdgePassRecord {
   int island_bumps = 0;
   double parts_after_gain_m2 = 0.0;  // [m^2] what they cleaned by the robot's account
   // The loop closure by the start stretch's views (ApartmentCleanerOptions::edge_loop_closure).
-  int loop_references = 0;         // reference views kept (0: not run, or no images)
-  bool loop_matched = false;       // the start stretch was recognised
-  double loop_match_travel_m = 0.0;  // [m] of the pass at the match
-  double loop_best_share = -1.0;   // the best view distance / scale of any check (-1: no check)
-  double loop_correction_m = 0.0;  // [m] how far the estimate moved at the match
-  double loop_correction_rad = 0.0;  // [rad] how far it turned
+  LoopClosureRecord loop_closure;
 };
 
 // How the final sweeps over the leftovers went (by the robot's own account; SweepUp after the
@@ -700,10 +701,7 @@ class ApartmentCleaner {
     int bumps = 0;
     int wedges = 0;
     std::string end;  // as EdgePassRecord::end
-    // The loop closure by views (close_by_views), as EdgePassRecord::loop_*.
-    int loop_references = 0;
-    bool loop_matched = false;
-    double loop_match_travel_m = 0.0, loop_best_share = -1.0, loop_correction_m = 0.0, loop_correction_rad = 0.0;
+    LoopClosureRecord loop_closure;  // by views (close_by_views)
   };
   // close_by_views: the loop closure by the start stretch's views (edge_loop_closure).
   WallLoopResult FollowWallLoop(WallSide side, double departure, double max_length,

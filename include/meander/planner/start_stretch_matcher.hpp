@@ -74,6 +74,16 @@ struct StretchMatch {
   double travelled = 0.0;  // [m] of the pass at the match
 };
 
+// How a loop closure went, for the run's record (metrics.json edge_loop_*).
+struct LoopClosureRecord {
+  int references = 0;            // reference views kept (0: not run, or no images)
+  bool matched = false;          // the start stretch was recognised
+  double match_travel_m = 0.0;   // [m] of the pass at the match
+  double best_share = -1.0;      // the best view distance / scale of any check (-1: no check)
+  double correction_m = 0.0;     // [m] how far the estimate moved at the match
+  double correction_rad = 0.0;   // [rad] how far it turned
+};
+
 class StartStretchMatcher {
  public:
   explicit StartStretchMatcher(const StartStretchOptions& options) : options_(options) {}
