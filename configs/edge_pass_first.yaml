@@ -1,7 +1,8 @@
 # The edge pass along the walls right after part 0, with its loop closed by the views of its start
 # (docs/RESULTS.md, session 26). Off by default: with min-warping, seeds 1-5, it brings repeated
 # coverage 10-14 points down (73.6 / 68.4 / 75.2 % in the studio, apartment_a, family apartment)
-# and 15 of 15 runs home, but misses 0.9-3.0 points more floor (90.9 / 90.8 / 88.4 %).
+# and 15 of 15 runs home, but misses 0.9-3.0 points more floor (90.9 / 90.8 / 88.4 %). On the
+# public plans (noise model, filter, seed 1) it repeats more than the defaults on seven of ten.
 #   meander clean floorplans/apartment_a.yaml --config configs/edge_pass_first.yaml --out runs/a
 cleaner:
   edge_pass_first: true       # the pass before the other parts: the wall band cleaned once

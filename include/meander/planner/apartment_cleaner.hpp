@@ -297,7 +297,8 @@ struct ApartmentCleanerOptions {
   // configs/edge_pass_first.yaml): every pass of 15 knew its start at its first return, 31-103 m
   // on, 15 of 15 runs home (3 of 15 without), repeated coverage 73.6 / 68.4 / 75.2 % (studio /
   // apartment_a / family; defaults 84.3 / 82.8 / 85.1 %), coverage 90.9 / 90.8 / 88.4 % (defaults
-  // 91.8 / 93.8 / 90.3 %). Off.
+  // 91.8 / 93.8 / 90.3 %). On the public plans (noise model, filter, seed 1) the pass first with
+  // it repeats more than the defaults on seven of ten. Off.
   bool edge_loop_closure = false;
   double edge_axes_tolerance = 0.2;  // [rad]
   // [m^2] with the edge pass and parts_after_edge_pass, the parts before the pass are only those
