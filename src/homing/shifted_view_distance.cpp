@@ -4,6 +4,8 @@
 #include <limits>
 #include <vector>
 
+#include "meander/core/angles.hpp"
+
 namespace meander::homing {
 
 ShiftedDistance ShiftedViewDistance(const Panorama& a, const Panorama& b, int max_shift) {
@@ -20,11 +22,11 @@ ShiftedDistance ShiftedViewDistance(const Panorama& a, const Panorama& b, int ma
     for (int row = 0; row < a.height; ++row) {
       const float* pa = &a.pixels[size_t(row) * w];
       const float* pb = &b.pixels[size_t(row) * w];
-      for (int c = 0; c < w; ++c) {
-        int cb = c + k;
-        cb += cb < 0 ? w : cb >= w ? -w : 0;
-        sum += std::abs(double(pa[c]) - double(pb[cb]));
-      }
+      // Columns in order; b's column c + k wraps round once, at `split`.
+      const int split = k >= 0 ? w - k : -k;
+      const int first = k >= 0 ? k : k + w, second = first - w;
+      for (int c = 0; c < split; ++c) sum += std::abs(double(pa[c]) - double(pb[c + first]));
+      for (int c = split; c < w; ++c) sum += std::abs(double(pa[c]) - double(pb[c + second]));
     }
     d[size_t(k + max_shift)] = sum / (double(w) * a.height);
   }
@@ -38,7 +40,7 @@ ShiftedDistance ShiftedViewDistance(const Panorama& a, const Panorama& b, int ma
     if (denom > 0.0) offset = 0.5 * (l - h) / denom;
   }
   r.distance = d[best];
-  r.compass = (double(best) - max_shift + offset) * 2.0 * 3.14159265358979323846 / w;
+  r.compass = (double(best) - max_shift + offset) * kTwoPi / w;
   return r;
 }
 

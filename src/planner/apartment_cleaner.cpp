@@ -533,7 +533,7 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
   pass_log_.reset();
   if (matcher) {
     r.loop_closure.references = matcher->references();
-    r.loop_closure.best_share = matcher->best_share() < 1e8 ? matcher->best_share() : -1.0;
+    r.loop_closure.best_share = matcher->best_share();
   }
   r.travelled = travelled;
   r.bumps = bumps;

@@ -47,7 +47,8 @@ std::optional<StretchMatch> StartStretchMatcher::Add(const Panorama& image, cons
   size_t j = 0;
   for (size_t i = 1; i < d.size(); ++i)
     if (d[i].distance < d[j].distance) j = i;
-  best_share_ = std::min(best_share_, d[j].distance / scale_);
+  const double share = d[j].distance / scale_;
+  if (best_share_ < 0.0 || share < best_share_) best_share_ = share;
   const bool better = d[j].distance <= options_.accept * scale_ &&
                       (!candidate_ || d[j].distance < candidate_->distance);
   if (better) {

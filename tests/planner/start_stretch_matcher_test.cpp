@@ -19,7 +19,7 @@ namespace {
 struct Outcome {
   std::optional<StretchMatch> match;
   Pose2 truth_at_match;
-  double best_share = 1e9;
+  double best_share = -1.0;
 };
 
 // Out along the wall y = 0 at `wall_gap` from it (heading +x, the wall on the right), then 20 m

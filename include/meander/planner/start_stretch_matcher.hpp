@@ -101,7 +101,7 @@ class StartStretchMatcher {
   double Reach(double travelled) const { return options_.search_radius + options_.search_growth * travelled; }
   double max_wait() const { return options_.max_wait; }
   double scale() const { return scale_; }
-  // The smallest distance / scale of any check so far (1e9 before any): how near it came.
+  // The smallest distance / scale of any check so far (-1 before any): how near it came.
   double best_share() const { return best_share_; }
 
  private:
@@ -119,7 +119,7 @@ class StartStretchMatcher {
   double next_check_ = 0.0;
   std::optional<StretchMatch> candidate_;
   bool matched_ = false;
-  double best_share_ = 1e9;
+  double best_share_ = -1.0;
 };
 
 }  // namespace meander::planner
