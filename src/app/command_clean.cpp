@@ -209,6 +209,10 @@ void RegisterCleanCommand(CLI::App& app) {
                                   Fixed(100 * r.truth.coverage, 1) + " %, repeated " + Fixed(100 * r.truth.repeated, 1) +
                                   " %")
         .SavePng(dir + "motion.png");
+    draw.title = plan.name + ": what made the floor repeated (" + Fixed(100 * r.truth.repeated, 1) + " % of " +
+                 Fixed(r.truth.cleaned_m2, 1) + " m^2 cleaned)";
+    eval::DrawRepeatCauses(plan, r.floor, r.repeat_causes, *r.true_cleaned, r.truth.cleaned_m2, draw)
+        .SavePng(dir + "repeats.png");
     eval::WriteCoverageCountMap(*r.true_cleaned, dir + "coverage.yaml");
     occupancy::WriteRosOccupancyMap(r.belief_grid, dir + "occupancy.yaml");
     io::WriteFileAtomic(dir + "occupancy.bt", r.occupancy_bt);
@@ -341,6 +345,10 @@ void RegisterCleanCommand(CLI::App& app) {
       by_motion[ms.motion] = {{"length_m", ms.length_m}, {"cleaned_m2", ms.cleaned_m2}, {"repeated", ms.repeated}};
     m["by_motion"] = by_motion;
     m["without_transit"] = {{"coverage", r.without_transit.coverage}, {"repeated", r.without_transit.repeated}};
+    nlohmann::json by_cause = nlohmann::json::object();
+    for (size_t k = 1; k < eval::kRepeatCauses; ++k)
+      by_cause[eval::ToString(eval::RepeatCause(k))] = r.repeat_causes.m2[k];
+    m["repeated_by_cause_m2"] = by_cause;
     m["transit_by_purpose_m"] = r.transit_by_purpose_m;
     io::WriteFileAtomic(dir + "metrics.json", m.dump(2) + "\n");
 
@@ -369,6 +377,9 @@ void RegisterCleanCommand(CLI::App& app) {
     }
     sum << "\nwithout the transits (the port off on the way): coverage " << Fixed(100 * r.without_transit.coverage, 1)
         << " %, repeated " << Fixed(100 * r.without_transit.repeated, 1) << " %";
+    sum << "\nrepeated floor by cause (repeats.png):";
+    for (size_t k = 1; k < eval::kRepeatCauses; ++k)
+      sum << (k > 1 ? "; " : " ") << eval::ToString(eval::RepeatCause(k)) << " " << Fixed(r.repeat_causes.m2[k], 2) << " m^2";
     sum << "\ntransit by purpose:";
     const char* sep = " ";
     for (const auto& [purpose, length] : r.transit_by_purpose_m) {

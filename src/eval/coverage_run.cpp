@@ -137,6 +137,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   if (run > DegToRad(45.0)) ++r.turns;
   r.by_motion = CoverageByMotion(r.floor, r.true_path, config.coverage.port_width);
   r.without_transit = CoverageWithoutTransit(r.floor, r.true_path, config.coverage.port_width);
+  r.repeat_causes = AttributeRepeats(r.floor, *r.true_cleaned, r.true_path, config.coverage.port_width);
   r.sim_time_s = robot.Now();
   r.collisions = robot.collisions();
   r.returned_home = cleaner.returned_home();

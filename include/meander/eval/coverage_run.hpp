@@ -17,6 +17,7 @@
 #include "meander/eval/localization_trace.hpp"
 #include "meander/eval/motion_breakdown.hpp"
 #include "meander/eval/part_experiment.hpp"
+#include "meander/eval/repeat_causes.hpp"
 #include "meander/occupancy/grid_2d.hpp"
 #include "meander/planner/apartment_cleaner.hpp"
 #include "meander/sim/simulated_robot.hpp"
@@ -59,6 +60,7 @@ struct CleaningRunResult {
   double transit_length_m = 0.0;            // true, transit and return
   std::vector<MotionShare> by_motion;       // the path by motion, and what each cleaned alone
   CoverageReport without_transit;           // coverage as if the port were off on transits
+  RepeatBreakdown repeat_causes;            // every repeated cell by what made it repeated
   // [m] true transit path by what it was for (planner::TransitPurpose names; "home": the way back)
   std::map<std::string, double> transit_by_purpose_m;
   double sim_time_s = 0.0;
