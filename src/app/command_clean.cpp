@@ -209,8 +209,8 @@ void RegisterCleanCommand(CLI::App& app) {
                                   Fixed(100 * r.truth.coverage, 1) + " %, repeated " + Fixed(100 * r.truth.repeated, 1) +
                                   " %")
         .SavePng(dir + "motion.png");
-    draw.title = plan.name + ": what made the floor repeated (" + Fixed(100 * r.truth.repeated, 1) + " % of " +
-                 Fixed(r.truth.cleaned_m2, 1) + " m^2 cleaned)";
+    draw.title = plan.name + ": repeated " + Fixed(100 * r.truth.repeated, 1) + " % of " +
+                 Fixed(r.truth.cleaned_m2, 1) + " m^2 cleaned, by cause";
     eval::DrawRepeatCauses(plan, r.floor, r.repeat_causes, *r.true_cleaned, r.truth.cleaned_m2, draw)
         .SavePng(dir + "repeats.png");
     eval::WriteCoverageCountMap(*r.true_cleaned, dir + "coverage.yaml");

@@ -357,10 +357,6 @@ void MeanderPart::FinishLane() {
     Finish(PartEnd::kMaxLanes);
     return;
   }
-  if (progress_.lane > 0 && lane_travel_ < options_.min_lane_length) {
-    Finish(PartEnd::kNoSpace);
-    return;
-  }
   // Toward the side of the part, which is fixed relative to lane 0: from the odd lanes (driven
   // the other way) this is a right turn when lane 0's was a left one.
   target_heading_ = WrapAngle(lanes_.front().line.angle + SideSign(side_) * kPi / 2);

@@ -35,9 +35,6 @@ struct MeanderPartOptions {
   // PartSpec::wall_lost_distance: a wall-side beam sees the followed wall when its reading is
   // within this of the distance the estimate expects.
   double wall_lost_gate = 0.15;     // [m]
-  // A later lane shorter than this ends the part (it is kept): a row of stubs between obstacles
-  // is mostly turning on the spot, which sweeps the same disk twice. 0: off, the paper's part.
-  double min_lane_length = 0.0;     // [m]
 
   template <class V>
   void Visit(V& v) {
@@ -58,7 +55,6 @@ struct MeanderPartOptions {
     v("wall_bend_limit", wall_bend_limit, 0.0, 3.2, "a first lane along a wall ends where its range corrections turn the estimate by more than this within wall_bend_window [rad] (0: off, the paper's part; clean runs: cleaner.wall_bend_limit)");
     v("wall_bend_window", wall_bend_window, 0.05, 10.0, "... of lane travel [m] (0.5)");
     v("wall_lost_gate", wall_lost_gate, 0.01, 1.0, "whole-apartment runs: a side beam sees the wall the first lane follows when its reading is this near the distance expected [m] (0.15)");
-    v("min_lane_length", min_lane_length, 0.0, 10.0, "a later lane driven shorter than this ends the part [m] (0: off, the paper's part)");
     v("cleaned_stop_share", cleaned_stop_share, 0.0, 1.0, "whole-apartment runs: a lane ends when this share of the strip ahead is cleaned (0.8)");
   }
 };
