@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "meander/eval/plan_overlay.hpp"
 #include "meander/occupancy/ros_map_writer.hpp"
 #include "meander/world/floor_plan_drawing.hpp"
 
@@ -12,38 +13,6 @@ namespace {
 constexpr io::Rgb kMissed{255, 120, 0};  // warning orange
 // Cleaned: light to dark green by passes 1, 2, 3+.
 constexpr io::Rgb kCleaned[3] = {{190, 235, 190}, {110, 195, 120}, {40, 130, 60}};
-
-// The plan drawn as the background, and a walk over every picture pixel inside a grid's extent
-// with the world point at the pixel's centre: coverage and belief are both overlays of this kind.
-struct PlanCanvas {
-  io::Canvas canvas;
-  double ppm;
-};
-
-PlanCanvas DrawPlanBackground(const world::FloorPlan& plan, const CoverageDrawOptions& o) {
-  world::PlanDrawOptions po;
-  po.px_per_metre = o.px_per_metre;
-  po.robot_radius = o.robot_radius;
-  po.robot_height = o.robot_height;
-  io::Canvas canvas = world::DrawFloorPlan(plan, po);
-  const double ppm = world::PlanPixelsPerMetre(plan, po);
-  return {std::move(canvas), ppm};
-}
-
-template <class Geometry, class PixelFn>
-void ForEachPixelOver(const io::Canvas& canvas, double ppm, const Geometry& g, PixelFn fn) {
-  const Eigen::Vector2d p0 = canvas.ToPixel({g.origin_x, g.y_max()});
-  const Eigen::Vector2d p1 = canvas.ToPixel({g.x_max(), g.origin_y});
-  const int c0 = std::max(0, int(std::floor(p0.x()))), c1 = std::min(canvas.width(), int(std::ceil(p1.x())));
-  const int r0 = std::max(0, int(std::floor(p0.y()))), r1 = std::min(canvas.height(), int(std::ceil(p1.y())));
-  for (int r = r0; r < r1; ++r) {
-    for (int c = c0; c < c1; ++c) {
-      const double x = g.origin_x + (c + 0.5 - p0.x()) / ppm;
-      const double y = g.y_max() - (r + 0.5 - p0.y()) / ppm;
-      fn(c, r, x, y);
-    }
-  }
-}
 
 // The last true pose of a run's path, or null for an empty path.
 const Pose2* LastPose(const std::vector<PathStretch>& path) {
@@ -61,6 +30,16 @@ void DrawBody(io::Canvas& canvas, const Pose2& pose, double radius, io::Rgb colo
 }
 
 }  // namespace
+
+PlanCanvas DrawPlanBackground(const world::FloorPlan& plan, const CoverageDrawOptions& o) {
+  world::PlanDrawOptions po;
+  po.px_per_metre = o.px_per_metre;
+  po.robot_radius = o.robot_radius;
+  po.robot_height = o.robot_height;
+  io::Canvas canvas = world::DrawFloorPlan(plan, po);
+  const double ppm = world::PlanPixelsPerMetre(plan, po);
+  return {std::move(canvas), ppm};
+}
 
 io::Rgb PartColour(int part) {
   static constexpr io::Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40},  {148, 103, 189}, {140, 86, 75},

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <map>
 
-#include "meander/world/floor_plan_drawing.hpp"
+#include "meander/eval/plan_overlay.hpp"
 
 namespace meander::eval {
 namespace {
@@ -91,28 +91,19 @@ RepeatBreakdown AttributeRepeats(const CleanableFloor& floor, const occupancy::P
 io::Canvas DrawRepeatCauses(const world::FloorPlan& plan, const CleanableFloor& floor,
                             const RepeatBreakdown& breakdown, const occupancy::PortCoverage& cleaned,
                             double cleaned_m2, const CoverageDrawOptions& o) {
-  world::PlanDrawOptions po;
-  po.px_per_metre = o.px_per_metre;
-  po.robot_radius = o.robot_radius;
-  po.robot_height = o.robot_height;
-  io::Canvas plan_canvas = world::DrawFloorPlan(plan, po);
-  const double ppm = world::PlanPixelsPerMetre(plan, po);
+  PlanCanvas pc = DrawPlanBackground(plan, o);
+  io::Canvas& plan_canvas = pc.canvas;
   const auto& g = floor.geometry;
   const auto& passes = cleaned.passes();
-  const Eigen::Vector2d p0 = plan_canvas.ToPixel({g.origin_x, g.y_max()});
-  const Eigen::Vector2d p1 = plan_canvas.ToPixel({g.x_max(), g.origin_y});
-  const int c0 = std::max(0, int(std::floor(p0.x()))), c1 = std::min(plan_canvas.width(), int(std::ceil(p1.x())));
-  const int r0 = std::max(0, int(std::floor(p0.y()))), r1 = std::min(plan_canvas.height(), int(std::ceil(p1.y())));
-  for (int r = r0; r < r1; ++r)
-    for (int c = c0; c < c1; ++c) {
-      int col = 0, row = 0;
-      g.CellOf(g.origin_x + (c + 0.5 - p0.x()) / ppm, g.y_max() - (r + 0.5 - p0.y()) / ppm, &col, &row);
-      if (!g.Contains(col, row)) continue;
-      const size_t i = g.Index(col, row);
-      if (!floor.cleanable[i] || passes[i] == 0) continue;
-      const uint8_t cause = breakdown.cause[i];
-      plan_canvas.SetPixel(c, r, cause == uint8_t(RepeatCause::kNone) ? kOnce : kCauseColour[cause]);
-    }
+  ForEachPixelOver(plan_canvas, pc.ppm, g, [&](int c, int r, double x, double y) {
+    int col = 0, row = 0;
+    g.CellOf(x, y, &col, &row);
+    if (!g.Contains(col, row)) return;
+    const size_t i = g.Index(col, row);
+    if (!floor.cleanable[i] || passes[i] == 0) return;
+    const uint8_t cause = breakdown.cause[i];
+    plan_canvas.SetPixel(c, r, cause == uint8_t(RepeatCause::kNone) ? kOnce : kCauseColour[cause]);
+  });
 
   // The plan with a legend below it: one row per cause with its area and share of the cleaned floor.
   const int row_h = 18, legend_h = 14 + row_h * int(kRepeatCauses);
