@@ -56,11 +56,7 @@ io::Canvas DrawCoverage(const world::FloorPlan& plan, const CleanableFloor& floo
   io::Canvas& canvas = pc.canvas;
   const auto& g = floor.geometry;
   const auto& passes = cleaned.passes();
-  ForEachPixelOver(canvas, pc.ppm, g, [&](int c, int r, double x, double y) {
-    int col = 0, row = 0;
-    g.CellOf(x, y, &col, &row);
-    if (!g.Contains(col, row)) return;
-    const size_t i = g.Index(col, row);
+  ForEachCellPixel(canvas, pc.ppm, g, [&](int c, int r, size_t i) {
     if (passes[i] > 0) {
       canvas.SetPixel(c, r, kCleaned[std::min<int>(passes[i], 3) - 1]);
     } else if (floor.cleanable[i]) {

@@ -93,13 +93,8 @@ io::Canvas DrawRepeatCauses(const world::FloorPlan& plan, const CleanableFloor& 
                             double cleaned_m2, const CoverageDrawOptions& o) {
   PlanCanvas pc = DrawPlanBackground(plan, o);
   io::Canvas& plan_canvas = pc.canvas;
-  const auto& g = floor.geometry;
   const auto& passes = cleaned.passes();
-  ForEachPixelOver(plan_canvas, pc.ppm, g, [&](int c, int r, double x, double y) {
-    int col = 0, row = 0;
-    g.CellOf(x, y, &col, &row);
-    if (!g.Contains(col, row)) return;
-    const size_t i = g.Index(col, row);
+  ForEachCellPixel(plan_canvas, pc.ppm, floor.geometry, [&](int c, int r, size_t i) {
     if (!floor.cleanable[i] || passes[i] == 0) return;
     const uint8_t cause = breakdown.cause[i];
     plan_canvas.SetPixel(c, r, cause == uint8_t(RepeatCause::kNone) ? kOnce : kCauseColour[cause]);

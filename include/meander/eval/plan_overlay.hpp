@@ -36,4 +36,14 @@ void ForEachPixelOver(const io::Canvas& canvas, double ppm, const Geometry& g, P
   }
 }
 
+// fn(column, row, cell index) for every pixel over a cell of the grid g.
+template <class Geometry, class CellFn>
+void ForEachCellPixel(const io::Canvas& canvas, double ppm, const Geometry& g, CellFn fn) {
+  ForEachPixelOver(canvas, ppm, g, [&](int c, int r, double x, double y) {
+    int col = 0, row = 0;
+    g.CellOf(x, y, &col, &row);
+    if (g.Contains(col, row)) fn(c, r, g.Index(col, row));
+  });
+}
+
 }  // namespace meander::eval
