@@ -46,41 +46,60 @@ const char* ToString(RepeatCause cause) {
 
 RepeatBreakdown AttributeRepeats(const CleanableFloor& floor, const occupancy::PortCoverage& cleaned,
                                  const std::vector<PathStretch>& path, double port_width) {
-  // One sweep per owner: each part by its id, the other motions by their stretch code.
-  std::map<int, occupancy::PortCoverage> by_owner;
-  for (const PathStretch& s : path) {
-    auto it = by_owner.try_emplace(s.part, floor.geometry, port_width).first;
-    it->second.Break();  // an owner's stretches are not joined across the motions between them
-    for (const Pose2& p : s.poses) it->second.AddPose(p);
-  }
-  RepeatBreakdown out;
-  const size_t n = floor.cleanable.size();
-  out.cause.assign(n, uint8_t(RepeatCause::kNone));
-  const double cell_m2 = floor.geometry.resolution * floor.geometry.resolution;
-  const auto& total = cleaned.passes();
-  for (size_t i = 0; i < n && i < total.size(); ++i) {
-    if (!floor.cleanable[i] || total[i] < 2) continue;
-    int parts = 0, others = 0;
-    bool sweep = false, edge = false, part_repeats = false;
-    for (const auto& [owner, swept] : by_owner) {
-      const int k = swept.passes()[i];
-      if (k == 0 || owner == kTransitStretch) continue;
-      others += k;
-      if (owner >= 0) {
-        ++parts;
-        part_repeats = part_repeats || k >= 2;
-      } else if (owner == kSweepStretch) {
-        sweep = true;
-      } else {
-        edge = true;
+  const occupancy::GridGeometry& g = floor.geometry;
+  const size_t n = g.size();
+  // Each owner (a part by its id, the sweeps, the edge pass) is swept alone, its stretches not
+  // joined across the motions between them, and folded into three counts per cell before the
+  // next one is swept: a run has hundreds of parts, and one sweep of the grid each at once would
+  // not fit a large plan. The transits need no sweep: only what the others leave matters.
+  std::vector<uint16_t> others(n, 0);  // passes of all owners but the transits (saturating)
+  std::vector<uint8_t> parts(n, 0);    // parts that pass the cell (saturating)
+  std::vector<uint8_t> flags(n, 0);    // kSweepPasses | kEdgePasses | kPartRepeats
+  constexpr uint8_t kSweepPasses = 1, kEdgePasses = 2, kPartRepeats = 4;
+  std::map<int, std::vector<const PathStretch*>> by_owner;
+  for (const PathStretch& s : path)
+    if (s.part != kTransitStretch) by_owner[s.part].push_back(&s);
+  const double reach = 0.5 * port_width + g.resolution;
+  for (const auto& [owner, stretches] : by_owner) {
+    occupancy::PortCoverage swept(g, port_width);
+    double x0 = g.x_max(), y0 = g.y_max(), x1 = g.origin_x, y1 = g.origin_y;
+    for (const PathStretch* s : stretches) {
+      swept.Break();
+      for (const Pose2& p : s->poses) {
+        swept.AddPose(p);
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
       }
     }
+    // Only the cells the owner's port can have reached.
+    int c0 = 0, r0 = 0, c1 = 0, r1 = 0;
+    g.CellOf(x0 - reach, y0 - reach, &c0, &r0);
+    g.CellOf(x1 + reach, y1 + reach, &c1, &r1);
+    const uint8_t flag = owner >= 0 ? 0 : owner == kSweepStretch ? kSweepPasses : kEdgePasses;
+    for (int r = std::max(r0, 0); r <= std::min(r1, g.height - 1); ++r)
+      for (int c = std::max(c0, 0); c <= std::min(c1, g.width - 1); ++c) {
+        const size_t i = g.Index(c, r);
+        const int k = swept.passes()[i];
+        if (k == 0) continue;
+        others[i] = uint16_t(std::min(65535, others[i] + k));
+        flags[i] |= flag;
+        if (owner >= 0) {
+          parts[i] = uint8_t(std::min(255, parts[i] + 1));
+          if (k >= 2) flags[i] |= kPartRepeats;
+        }
+      }
+  }
+  RepeatBreakdown out;
+  out.cause.assign(n, uint8_t(RepeatCause::kNone));
+  const double cell_m2 = g.cell_area();
+  const auto& total = cleaned.passes();
+  for (size_t i = 0; i < n; ++i) {
+    if (!floor.cleanable[i] || total[i] < 2) continue;
     RepeatCause c = RepeatCause::kEdgePass;
-    if (others < 2) c = RepeatCause::kTransit;
-    else if (sweep) c = RepeatCause::kSweeps;
-    else if (parts >= 2) c = RepeatCause::kParts;
-    else if (parts == 1 && edge) c = RepeatCause::kPartAndEdge;
-    else if (part_repeats) c = RepeatCause::kWithinPart;
+    if (others[i] < 2) c = RepeatCause::kTransit;
+    else if (flags[i] & kSweepPasses) c = RepeatCause::kSweeps;
+    else if (parts[i] >= 2) c = RepeatCause::kParts;
+    else if (parts[i] == 1 && (flags[i] & kEdgePasses)) c = RepeatCause::kPartAndEdge;
+    else if (flags[i] & kPartRepeats) c = RepeatCause::kWithinPart;
     out.cause[i] = uint8_t(c);
     out.m2[size_t(c)] += cell_m2;
     out.repeated_m2 += cell_m2;

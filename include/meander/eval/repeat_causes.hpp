@@ -19,7 +19,6 @@
 
 #include <array>
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "meander/eval/coverage.hpp"
@@ -45,7 +44,7 @@ struct RepeatBreakdown {
 RepeatBreakdown AttributeRepeats(const CleanableFloor& floor, const occupancy::PortCoverage& cleaned,
                                  const std::vector<PathStretch>& path, double port_width);
 
-// repeats.png: the plan, the floor cleaned once light grey, each repeated cell in its cause's
+// repeats.png: the plan, the floor cleaned once pale green, each repeated cell in its cause's
 // colour, and a legend with each cause's area and share of the cleaned floor.
 io::Canvas DrawRepeatCauses(const world::FloorPlan& plan, const CleanableFloor& floor,
                             const RepeatBreakdown& breakdown, const occupancy::PortCoverage& cleaned,
