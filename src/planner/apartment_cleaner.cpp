@@ -751,6 +751,7 @@ std::optional<Eigen::Vector2d> ApartmentCleaner::ExplorationGoal(const occupancy
   ExplorationGoalOptions o;
   o.reach = config_.cleaner.exploration_reach;
   o.min_opening = config_.cleaner.exploration_opening;
+  o.min_unknown_width = config_.cleaner.exploration_min_unknown;
   return ChooseExplorationGoal(
       grid, from, explored_, [&](const Eigen::Vector2d& p) { return checker.IsValid(p, config_.transit.margin); },
       [&](const Eigen::Vector2d& p) { return costs.CostTo(p); }, o);

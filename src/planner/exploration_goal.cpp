@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "meander/core/angles.hpp"
@@ -32,6 +33,60 @@ std::optional<Eigen::Vector2d> ChooseExplorationGoal(const occupancy::OccupancyG
     return true;
   };
 
+  // Unknown regions wide enough to open up floor (min_unknown_width): a cell is "wide" when the
+  // square of that side centred on it is all unknown (a summed-area table); a region is wide when
+  // one of its cells is. Regions are labelled on demand, each cell at most once: a search stops at
+  // its first wide cell, and everything it reached is of a wide region.
+  const int half_side = int(std::floor(0.5 * o.min_unknown_width / g.resolution));
+  std::vector<int> unknown_sum;  // (width + 1) x (height + 1) summed-area table of unknown cells
+  std::vector<int8_t> region;    // per cell: 0 not yet labelled, 1 narrow, 2 wide
+  std::vector<size_t> queue;
+  const auto is_unknown = [&](int c, int r) {
+    return g.Contains(c, r) && belief.cells[g.Index(c, r)] == occupancy::CellState::kUnknown;
+  };
+  const auto wide_cell = [&](int c, int r) {
+    const int c0 = c - half_side, r0 = r - half_side, c1 = c + half_side + 1, r1 = r + half_side + 1;
+    if (c0 < 0 || r0 < 0 || c1 > g.width || r1 > g.height) return false;
+    const auto at = [&](int cc, int rr) { return unknown_sum[size_t(rr) * size_t(g.width + 1) + size_t(cc)]; };
+    return at(c1, r1) - at(c0, r1) - at(c1, r0) + at(c0, r0) == (c1 - c0) * (r1 - r0);
+  };
+  const auto wide_region = [&](const Eigen::Vector2d& q) {
+    if (o.min_unknown_width <= 0.0) return true;
+    if (unknown_sum.empty()) {
+      unknown_sum.assign(size_t(g.width + 1) * size_t(g.height + 1), 0);
+      for (int r = 0; r < g.height; ++r)
+        for (int c = 0; c < g.width; ++c)
+          unknown_sum[size_t(r + 1) * size_t(g.width + 1) + size_t(c + 1)] =
+              int(is_unknown(c, r)) + unknown_sum[size_t(r) * size_t(g.width + 1) + size_t(c + 1)] +
+              unknown_sum[size_t(r + 1) * size_t(g.width + 1) + size_t(c)] -
+              unknown_sum[size_t(r) * size_t(g.width + 1) + size_t(c)];
+      region.assign(g.size(), 0);
+    }
+    int qc = 0, qr = 0;
+    g.CellOf(q.x(), q.y(), &qc, &qr);
+    if (!is_unknown(qc, qr)) return false;
+    if (region[g.Index(qc, qr)] != 0) return region[g.Index(qc, qr)] == 2;
+    queue.assign(1, g.Index(qc, qr));
+    region[queue[0]] = 1;
+    bool wide = false;
+    for (size_t head = 0; head < queue.size() && !wide; ++head) {
+      const int c = int(queue[head] % size_t(g.width)), r = int(queue[head] / size_t(g.width));
+      wide = wide_cell(c, r);
+      const int nc[4] = {c + 1, c - 1, c, c}, nr[4] = {r, r, r + 1, r - 1};
+      for (int k = 0; k < 4 && !wide; ++k) {
+        if (!is_unknown(nc[k], nr[k])) continue;
+        const size_t idx = g.Index(nc[k], nr[k]);
+        if (region[idx] == 2) wide = true;
+        if (region[idx] != 0 || !opens(g.CellCenter(nc[k], nr[k]))) continue;
+        region[idx] = 1;
+        queue.push_back(idx);
+      }
+    }
+    if (wide)
+      for (size_t idx : queue) region[idx] = 2;
+    return wide;
+  };
+
   std::optional<Eigen::Vector2d> best;
   double best_cost = std::numeric_limits<double>::infinity();
   const int stride = std::max(1, int(std::lround(o.spacing / g.resolution)));
@@ -48,12 +103,26 @@ std::optional<Eigen::Vector2d> ChooseExplorationGoal(const occupancy::OccupancyG
       bool frontier = false;
       for (int k = 0; k < 8 && !frontier; ++k) {
         const Eigen::Vector2d dir(std::cos(k * kPi / 4), std::sin(k * kPi / 4));
-        for (double s = g.resolution; s <= o.reach + 1e-9; s += g.resolution) {
+        // Half-cell steps, and, with the opening test, no slipping diagonally between two cells
+        // seen occupied that touch at a corner: a wall the beams drew at 45 degrees is such a chain
+        // of cells. (Without the test every gap in a seen wall counts anyway.)
+        int pc = c, pr = r;
+        for (double s = 0.5 * g.resolution; s <= o.reach + 1e-9; s += 0.5 * g.resolution) {
           const Eigen::Vector2d q = p + s * dir;
+          int qc = 0, qr = 0;
+          g.CellOf(q.x(), q.y(), &qc, &qr);
+          if (qc == pc && qr == pr) continue;
+          const bool corner_cut = o.min_opening > 0.0 && qc != pc && qr != pr && belief.At(qc, pr) == occupancy::CellState::kOccupied &&
+                                  belief.At(pc, qr) == occupancy::CellState::kOccupied;
+          pc = qc;
+          pr = qr;
           const occupancy::CellState st = belief.AtPoint(q);
-          if (st == occupancy::CellState::kOccupied) break;
+          if (st == occupancy::CellState::kOccupied || corner_cut) break;
+          // A gap narrower than the opening on the way, seen free or not (a beam's end rounded
+          // into the cell behind a wall marks the wall's cell free): the body cannot pass it.
+          if (!opens(q)) break;
           if (st == occupancy::CellState::kUnknown) {
-            frontier = opens(q);
+            frontier = wide_region(q);
             break;
           }
         }

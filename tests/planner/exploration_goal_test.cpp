@@ -34,11 +34,12 @@ occupancy::OccupancyGrid2D RoomWithGappyWalls() {
 }
 
 std::optional<Eigen::Vector2d> Goal(const occupancy::OccupancyGrid2D& g, const Eigen::Vector2d& from, double opening,
-                                    const std::vector<Eigen::Vector2d>& earlier = {}) {
+                                    const std::vector<Eigen::Vector2d>& earlier = {}, double min_unknown = 0.0) {
   const FootprintChecker checker(g, kRadius);
   const TransitCostMap costs(checker, from, kMargin);
   ExplorationGoalOptions o;
   o.min_opening = opening;
+  o.min_unknown_width = min_unknown;
   return ChooseExplorationGoal(
       g, from, earlier, [&](const Eigen::Vector2d& p) { return checker.IsValid(p, kMargin); },
       [&](const Eigen::Vector2d& p) { return costs.CostTo(p); }, o);
@@ -66,14 +67,57 @@ TEST(ExplorationGoal, TheUnseenInsideOfFurnitureOpensUpNothing) {
   EXPECT_TRUE(Goal(g, {0.5, 0.5}, 0.0).has_value());
 }
 
+// A beam that ended a hair behind a wall marks the wall's cell free: a one-cell passage seen
+// free through the wall, the unknown outside beyond it (HouseExpo 3a97…, perfect localisation:
+// 57 m of drives to such cells after the rooms were cleaned).
+TEST(ExplorationGoal, AGapSeenFreeThroughAWallOpensUpNothing) {
+  occupancy::OccupancyGrid2D g = MakeBelief(-0.5, -0.5, 4.5, 3.5, 0.05, CellState::kUnknown);
+  AddRoom(g, {0.0, 0.0}, {4.0, 3.0});
+  SetRect(g, {-0.1, 1.46}, {0.0, 1.49}, CellState::kFree);  // on a row of the goal lattice
+  EXPECT_FALSE(Goal(g, {1.0, 1.5}, 0.33).has_value());
+  EXPECT_TRUE(Goal(g, {1.0, 1.5}, 0.0).has_value());
+}
+
+// A wall at 45 degrees as the beams draw it: a chain of cells that touch only at their corners,
+// the unknown outside beyond. A ray along the diagonal would step from a free cell to an unknown
+// one between two occupied ones.
+TEST(ExplorationGoal, ADiagonalWallDrawnCornerToCornerOpensUpNothing) {
+  occupancy::OccupancyGrid2D g = MakeBelief(-0.5, -0.5, 4.0, 4.0, 0.05, CellState::kUnknown);
+  const occupancy::GridGeometry& geo = g.geometry;
+  int c0 = 0, r0 = 0;
+  geo.CellOf(0.025, 0.025, &c0, &r0);
+  for (int r = 0; r < geo.height; ++r)
+    for (int c = 0; c < geo.width; ++c) {
+      const int i = c - c0, j = r - r0;
+      CellState& cell = g.cells[geo.Index(c, r)];
+      if (i >= 0 && j >= 0 && i + j <= 58) cell = CellState::kFree;
+      else if (i + j == 59 && i >= -2 && j >= -2) cell = CellState::kOccupied;
+      else if ((i < 0 && i >= -2 && j >= -2 && j <= 61) || (j < 0 && j >= -2 && i >= -2 && i <= 61)) cell = CellState::kOccupied;
+    }
+  EXPECT_FALSE(Goal(g, {0.8, 0.8}, 0.33).has_value());
+  EXPECT_TRUE(Goal(g, {0.8, 0.8}, 0.0).has_value());
+}
+
+// The beams leave a line of unseen cells in front of a wall they met at a grazing angle: no room
+// lies behind it. The door of the next test still leads into one.
+TEST(ExplorationGoal, AnUnseenLineInFrontOfAWallOpensUpNothing) {
+  occupancy::OccupancyGrid2D g = MakeBelief(-0.5, -0.5, 4.5, 3.5, 0.05, CellState::kUnknown);
+  AddRoom(g, {0.0, 0.0}, {4.0, 3.0});
+  SetRect(g, {0.0, 2.96}, {4.0, 2.99}, CellState::kUnknown);
+  EXPECT_FALSE(Goal(g, {2.0, 1.5}, 0.33, {}, 0.25).has_value());
+  EXPECT_TRUE(Goal(g, {2.0, 1.5}, 0.33, {}, 0.0).has_value());
+}
+
 // A 0.8 m door into a room no beam has seen: the goal lies in reach of the door.
 TEST(ExplorationGoal, ADoorIntoAnUnseenRoomIsAGoal) {
   occupancy::OccupancyGrid2D g = MakeBelief(-0.5, -0.5, 8.5, 3.5, 0.05, CellState::kUnknown);
   AddRoom(g, {0.0, 0.0}, {4.0, 3.0});
   SetRect(g, {4.0, 1.1}, {4.1, 1.9}, CellState::kFree);  // the door; the room beyond stays unknown
-  const auto goal = Goal(g, {1.0, 1.5}, 0.33);
-  ASSERT_TRUE(goal.has_value());
-  EXPECT_LT((*goal - Eigen::Vector2d(4.0, 1.5)).norm(), 0.6);
+  for (double min_unknown : {0.0, 0.25}) {
+    const auto goal = Goal(g, {1.0, 1.5}, 0.33, {}, min_unknown);
+    ASSERT_TRUE(goal.has_value()) << min_unknown;
+    EXPECT_LT((*goal - Eigen::Vector2d(4.0, 1.5)).norm(), 0.6) << min_unknown;
+  }
 }
 
 // Of two doors, the one the robot reaches with less transit; once it was driven to, the other.

@@ -365,6 +365,29 @@ TEST(PartRanking, APartThatWouldMostlySweepCleanedFloorIsNotWorthIt) {
   for (const auto& r : kept) EXPECT_GE(r.candidate.gain_m2, 0.6 * r.candidate.swept_m2) << r.candidate;
 }
 
+TEST(PartRanking, TheRepeatWeightChargesTheFloorAPartWouldSweepAgain) {
+  // The same scene: the candidates along the cleaned strip sweep some of it again.
+  Scene s = RoomWithOnePart();
+  for (double x = 0.2; x < 5.8; x += 0.02) s.cleaned->AddPose({x, 0.25, 0.0});
+  s.cleaned->Break();
+  PartCandidateOptions o;
+  o.frontier_candidates = false;
+  const auto cands = PartCandidateGenerator(o).GenerateFreeFloor(s.view);
+  const TransitCostMap costs(*s.checker, {1.5, 2.25}, 0.04);
+  AreaVsTransitOptions weighed;
+  weighed.repeat_weight = 0.5;
+  const auto ranked = RankCandidates(cands, costs, AreaVsTransitObjective(weighed));
+  ASSERT_FALSE(ranked.empty());
+  int charged = 0;
+  for (const auto& r : ranked) {
+    const double again = r.candidate.swept_m2 - r.candidate.gain_m2;
+    EXPECT_NEAR(r.score, r.candidate.gain_m2 - 0.5 * again - 0.3 * r.transit_estimate, 1e-9) << r.candidate;
+    charged += again > 0.05;
+  }
+  EXPECT_GT(charged, 0);  // some candidates do sweep the strip again
+  for (size_t i = 1; i < ranked.size(); ++i) EXPECT_GE(ranked[i - 1].score, ranked[i].score);
+}
+
 TEST(PartRanking, NearerOfEqualCandidatesWinsAndSmallGainsAreDropped) {
   const Scene s = RoomWithOnePart();
   const auto cands = PartCandidateGenerator(NoWallCandidates()).Generate(s.view);

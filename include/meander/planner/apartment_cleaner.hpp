@@ -189,6 +189,10 @@ struct ApartmentCleanerOptions {
   // walls and furniture on the way (min-warping, 20 seeds, 0.33: apartment_a 94.0 -> 93.5 %,
   // no time saved; with perfect localisation 5-10 % less time, docs/RESULTS.md session 21).
   double exploration_opening = 0.0;  // [m]
+  // ... and, when above 0, only where that unknown floor is somewhere this wide
+  // (ExplorationGoalOptions::min_unknown_width): not the unknown lines in front of walls the
+  // beams met at a grazing angle. 0: off.
+  double exploration_min_unknown = 0.0;  // [m]
   // When no part is worth it, sweep up what the parts left (PlanLeftoverSweep: along walls and
   // furniture, corners, narrow passages) before going home; at most max_sweeps sweeps per run.
   bool sweeps = true;
@@ -417,6 +421,7 @@ struct ApartmentCleanerOptions {
     v("fresh_starts", fresh_starts, 0, 1000, "times per run the failures are forgotten when nothing is left to try (1)");
     v("exploration_reach", exploration_reach, 0.1, 5.0, "an exploration goal has unknown floor this near and is this far from earlier goals [m] (0.5)");
     v("exploration_opening", exploration_opening, 0.0, 2.0, "... and, above 0, that unknown floor not in a gap narrower than this between cells seen occupied, so that the body could pass into it [m] (0: off, any unknown cell counts, a gap in a seen wall too; 0.33: the body's diameter)");
+    v("exploration_min_unknown", exploration_min_unknown, 0.0, 5.0, "... and, above 0, that unknown floor somewhere at least this wide (a square this side all unknown), not a line of unseen cells in front of a wall [m] (0: off)");
     v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (20)");
     v("return_stuck_attempts", return_stuck_attempts, 1, 1000, "the way home gives up after this many attempts in a row that end within 0.1 m of where they began (5)");
     v("return_retraces", return_retraces, 0, 30, "retraces of the way it came (0.5, 1, 2, ... m) before the trail home when no way home can be planned (7: up to 32 m; before session 21: 3)");

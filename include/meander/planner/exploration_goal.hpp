@@ -30,6 +30,12 @@ struct ExplorationGoalOptions {
   // body's diameter, 0.33, the body could pass into what lies beyond. 0: every unknown cell
   // counts (the default, see cleaner.exploration_opening for why).
   double min_opening = 0.0;
+  // Above 0, that unknown cell counts only where the unknown floor it belongs to (4-connected,
+  // through cells that pass the opening test) is somewhere at least this wide: a square of this
+  // side all unknown [m]. The beams leave unknown lines a cell or two wide in front of walls
+  // they met at a grazing angle, and unknown specks among furniture; a room behind a door, or
+  // floor beyond a gap the body could pass, is wider. 0: any size counts.
+  double min_unknown_width = 0.0;
   // Goals are looked for on a lattice of this spacing [m].
   double spacing = 0.15;
 };

@@ -5,6 +5,7 @@
 // location to the starting point of the first lane"; §10.4: the planner should keep the
 // transition movements small.
 
+#include <algorithm>
 #include <memory>
 
 #include "meander/planner/gain_trust.hpp"
@@ -34,16 +35,22 @@ struct AreaVsTransitOptions {
   // and takes 3-5 points off repeated coverage at the same coverage with perfect localisation,
   // but costs the family apartment 5-6 points with the noise model and min-warping.
   double min_new_share = 0.0;
+  // [m^2 per m^2] cost of one square metre of floor the predicted lanes would sweep again
+  // (swept_m2 - gain_m2): a second pass is time the robot spends and, by DESIGN.md §5, floor
+  // counted as repeated. 0: only the new floor counts.
+  double repeat_weight = 0.0;
 
   template <class V>
   void Visit(V& v) {
     v("transit_weight", transit_weight, 0.0, 100.0, "cleaned-area cost of 1 m of transit [m^2/m] (port width 0.3)");
     v("min_gain", min_gain, 0.0, 1000.0, "smallest uncleaned area worth a new part [m^2] (0.05)");
     v("min_new_share", min_new_share, 0.0, 1.0, "smallest share of new floor under a part's predicted lanes worth the part (0)");
+    v("repeat_weight", repeat_weight, 0.0, 100.0, "cost of 1 m^2 of floor the predicted lanes would sweep again, in new-floor units (0: off)");
   }
 };
 
-// score = trust * gain - transit_weight * transit_length: the net area, in m^2. The trust of the
+// score = trust * gain - repeat_weight * (swept - gain) - transit_weight * transit_length: the net
+// area, in m^2. The trust of the
 // candidate's kind, in (0, 1], discounts predicted gains the last parts of that kind did not
 // realise (gain_trust.hpp); by default 1: as predicted.
 class AreaVsTransitObjective : public PartObjective {
@@ -51,7 +58,8 @@ class AreaVsTransitObjective : public PartObjective {
   explicit AreaVsTransitObjective(const AreaVsTransitOptions& options = {}, const GainTrust& trust = {})
       : options_(options), trust_(trust) {}
   double Score(const PartCandidate& c, double transit_length) const override {
-    return trust_.For(c.border) * c.gain_m2 - options_.transit_weight * transit_length;
+    return trust_.For(c.border) * c.gain_m2 - options_.repeat_weight * std::max(0.0, c.swept_m2 - c.gain_m2) -
+           options_.transit_weight * transit_length;
   }
   bool Worthwhile(const PartCandidate& c) const override {
     return trust_.For(c.border) * c.gain_m2 >= options_.min_gain && c.gain_m2 >= options_.min_new_share * c.swept_m2;
