@@ -133,6 +133,10 @@ void RegisterCleanCommand(CLI::App& app) {
       // IS the true pose, and the robot side still never reads it.
       c.sim.noise.eta_left = c.sim.noise.eta_right = c.sim.noise.epsilon = 0.0;
       c.filter.k_odo = c.filter.k_odo_first_lane = 0.0;
+      // The edge pass's own k_odo too (configs/edge_pass_first.yaml sets 0.0005): a spread cloud
+      // with no corrections to draw it in has a mean that wanders off the body (studio, seed 1:
+      // 0.6 m after the 32 m pass).
+      c.cleaner.cleaner.edge_k_odo = 0.0;
       c.cleaner.part.corrections = false;
       c.cleaner.cleaner.corrections = false;
     }
