@@ -191,7 +191,10 @@ struct ApartmentCleanerOptions {
   double exploration_opening = 0.0;  // [m]
   // ... and, when above 0, only where that unknown floor is somewhere this wide
   // (ExplorationGoalOptions::min_unknown_width): not the unknown lines in front of walls the
-  // beams met at a grazing angle. 0: off.
+  // beams met at a grazing angle. 0: off. Measured with exploration_opening 0.33 and 0.25
+  // (session 28, docs/RESULTS.md): perfect localisation, seeds 1-3, 12-15 % shorter paths, repeated
+  // coverage 0.7-2.6 points lower, coverage within 0.6 points; min-warping, seeds 1-5, family
+  // apartment 90.3 -> 88.0 % (3 of 5 home; seeds 6-10 90.6 against 90.4 %). Off.
   double exploration_min_unknown = 0.0;  // [m]
   // When no part is worth it, sweep up what the parts left (PlanLeftoverSweep: along walls and
   // furniture, corners, narrow passages) before going home; at most max_sweeps sweeps per run.

@@ -11,6 +11,13 @@
 // apartment_a and the family apartment, from goal to goal along walls and furniture, and 88 m in
 // an empty 6.5 m x 11 m room whose walls were all seen. The test is an option (min_opening),
 // off by default: those drives sweep floor beside walls and furniture that nothing else cleans.
+// With it, every cell on the way to the unknown one must pass it too (a beam's end rounded into
+// the cell behind a wall marks the wall's cell free, a passage one cell wide), and with
+// min_unknown_width the unknown floor must be somewhere wide (not a line of unseen cells in front
+// of a wall). Both together, HouseExpo 3a97… (empty rooms, perfect localisation, seed 1): 99 m
+// of exploration drives -> 11 m, repeated coverage 68.2 -> 55.5 %, coverage 99.2 -> 99.3 %; but
+// with min-warping the family apartment lost 2.3 points over seeds 1-5 (docs/RESULTS.md, session
+// 28), so both stay off.
 
 #include <Eigen/Core>
 #include <functional>

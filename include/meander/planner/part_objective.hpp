@@ -37,7 +37,9 @@ struct AreaVsTransitOptions {
   double min_new_share = 0.0;
   // [m^2 per m^2] cost of one square metre of floor the predicted lanes would sweep again
   // (swept_m2 - gain_m2): a second pass is time the robot spends and, by DESIGN.md §5, floor
-  // counted as repeated. 0: only the new floor counts.
+  // counted as repeated. 0: only the new floor counts. Measured (session 28, with the exploration
+  // test of cleaner.exploration_min_unknown, perfect localisation, seeds 1-3): 0.5 and 1 move
+  // repeated coverage and coverage by 0-1.5 points either way. Off.
   double repeat_weight = 0.0;
 
   template <class V>
