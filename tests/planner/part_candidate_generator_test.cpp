@@ -338,15 +338,19 @@ TEST(PartCandidateGenerator, FloorLeftToTheEdgePassIsNoGain) {
   EXPECT_GT(walls, 0);
 }
 
-TEST(PartRanking, APartThatWouldMostlySweepCleanedFloorIsNotWorthIt) {
-  // Along the y = 0 wall, the first lane runs beside a cleaned strip (lane ends of an earlier
-  // part, say): its predicted lanes sweep floor of which only part is new.
-  Scene s = RoomWithOnePart();
+// The room with one part and a cleaned strip along the y = 0 wall (lane ends of an earlier part,
+// say): free-floor candidates beside it, whose predicted lanes sweep floor of which only part is new.
+std::vector<PartCandidate> CandidatesBesideACleanedStrip(Scene& s) {
   for (double x = 0.2; x < 5.8; x += 0.02) s.cleaned->AddPose({x, 0.25, 0.0});
   s.cleaned->Break();
   PartCandidateOptions o;
   o.frontier_candidates = false;
-  const auto cands = PartCandidateGenerator(o).GenerateFreeFloor(s.view);
+  return PartCandidateGenerator(o).GenerateFreeFloor(s.view);
+}
+
+TEST(PartRanking, APartThatWouldMostlySweepCleanedFloorIsNotWorthIt) {
+  Scene s = RoomWithOnePart();
+  const auto cands = CandidatesBesideACleanedStrip(s);
   ASSERT_FALSE(cands.empty());
   for (const auto& c : cands) {
     // Swept counts every free cell under the port once, cleaned or not: never less than the gain.
@@ -366,13 +370,9 @@ TEST(PartRanking, APartThatWouldMostlySweepCleanedFloorIsNotWorthIt) {
 }
 
 TEST(PartRanking, TheRepeatWeightChargesTheFloorAPartWouldSweepAgain) {
-  // The same scene: the candidates along the cleaned strip sweep some of it again.
+  // The candidates along the cleaned strip sweep some of it again.
   Scene s = RoomWithOnePart();
-  for (double x = 0.2; x < 5.8; x += 0.02) s.cleaned->AddPose({x, 0.25, 0.0});
-  s.cleaned->Break();
-  PartCandidateOptions o;
-  o.frontier_candidates = false;
-  const auto cands = PartCandidateGenerator(o).GenerateFreeFloor(s.view);
+  const auto cands = CandidatesBesideACleanedStrip(s);
   const TransitCostMap costs(*s.checker, {1.5, 2.25}, 0.04);
   AreaVsTransitOptions weighed;
   weighed.repeat_weight = 0.5;
