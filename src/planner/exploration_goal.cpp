@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "meander/core/angles.hpp"
+#include "meander/occupancy/summed_area.hpp"
 
 namespace meander::planner {
 
@@ -34,32 +35,25 @@ std::optional<Eigen::Vector2d> ChooseExplorationGoal(const occupancy::OccupancyG
   };
 
   // Unknown regions wide enough to open up floor (min_unknown_width): a cell is "wide" when the
-  // square of that side centred on it is all unknown (a summed-area table); a region is wide when
-  // one of its cells is. Regions are labelled on demand, each cell at most once: a search stops at
-  // its first wide cell, and everything it reached is of a wide region.
+  // square of that side centred on it is all unknown; a region is wide when one of its cells is.
+  // Regions are labelled on demand, each cell at most once: a search stops at its first wide cell,
+  // and everything it reached is of a wide region.
   const int half_side = int(std::floor(0.5 * o.min_unknown_width / g.resolution));
-  std::vector<int> unknown_sum;  // (width + 1) x (height + 1) summed-area table of unknown cells
-  std::vector<int8_t> region;    // per cell: 0 not yet labelled, 1 narrow, 2 wide
-  std::vector<size_t> queue;
   const auto is_unknown = [&](int c, int r) {
     return g.Contains(c, r) && belief.cells[g.Index(c, r)] == occupancy::CellState::kUnknown;
   };
+  std::optional<occupancy::SummedArea> unknown;  // built at the first unknown cell a ray meets
+  std::vector<int8_t> region;                     // per cell: 0 not yet labelled, 1 narrow, 2 wide
+  std::vector<size_t> queue;
   const auto wide_cell = [&](int c, int r) {
     const int c0 = c - half_side, r0 = r - half_side, c1 = c + half_side + 1, r1 = r + half_side + 1;
     if (c0 < 0 || r0 < 0 || c1 > g.width || r1 > g.height) return false;
-    const auto at = [&](int cc, int rr) { return unknown_sum[size_t(rr) * size_t(g.width + 1) + size_t(cc)]; };
-    return at(c1, r1) - at(c0, r1) - at(c1, r0) + at(c0, r0) == (c1 - c0) * (r1 - r0);
+    return unknown->Count(c0, r0, c1, r1) == (c1 - c0) * (r1 - r0);
   };
   const auto wide_region = [&](const Eigen::Vector2d& q) {
     if (o.min_unknown_width <= 0.0) return true;
-    if (unknown_sum.empty()) {
-      unknown_sum.assign(size_t(g.width + 1) * size_t(g.height + 1), 0);
-      for (int r = 0; r < g.height; ++r)
-        for (int c = 0; c < g.width; ++c)
-          unknown_sum[size_t(r + 1) * size_t(g.width + 1) + size_t(c + 1)] =
-              int(is_unknown(c, r)) + unknown_sum[size_t(r) * size_t(g.width + 1) + size_t(c + 1)] +
-              unknown_sum[size_t(r + 1) * size_t(g.width + 1) + size_t(c)] -
-              unknown_sum[size_t(r) * size_t(g.width + 1) + size_t(c)];
+    if (!unknown) {
+      unknown.emplace(g, is_unknown);
       region.assign(g.size(), 0);
     }
     int qc = 0, qr = 0;
@@ -103,21 +97,19 @@ std::optional<Eigen::Vector2d> ChooseExplorationGoal(const occupancy::OccupancyG
       bool frontier = false;
       for (int k = 0; k < 8 && !frontier; ++k) {
         const Eigen::Vector2d dir(std::cos(k * kPi / 4), std::sin(k * kPi / 4));
-        // Half-cell steps, and, with the opening test, no slipping diagonally between two cells
-        // seen occupied that touch at a corner: a wall the beams drew at 45 degrees is such a chain
-        // of cells. (Without the test every gap in a seen wall counts anyway.)
+        // Half-cell steps, each cell checked at the first step into it: a ray along a 45-degree
+        // wall the beams drew as cells touching at their corners enters the cell beyond near such
+        // a corner, where the opening test below sees both cells.
         int pc = c, pr = r;
         for (double s = 0.5 * g.resolution; s <= o.reach + 1e-9; s += 0.5 * g.resolution) {
           const Eigen::Vector2d q = p + s * dir;
           int qc = 0, qr = 0;
           g.CellOf(q.x(), q.y(), &qc, &qr);
           if (qc == pc && qr == pr) continue;
-          const bool corner_cut = o.min_opening > 0.0 && qc != pc && qr != pr && belief.At(qc, pr) == occupancy::CellState::kOccupied &&
-                                  belief.At(pc, qr) == occupancy::CellState::kOccupied;
           pc = qc;
           pr = qr;
-          const occupancy::CellState st = belief.AtPoint(q);
-          if (st == occupancy::CellState::kOccupied || corner_cut) break;
+          const occupancy::CellState st = belief.At(qc, qr);
+          if (st == occupancy::CellState::kOccupied) break;
           // A gap narrower than the opening on the way, seen free or not (a beam's end rounded
           // into the cell behind a wall marks the wall's cell free): the body cannot pass it.
           if (!opens(q)) break;

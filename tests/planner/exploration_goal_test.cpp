@@ -79,8 +79,8 @@ TEST(ExplorationGoal, AGapSeenFreeThroughAWallOpensUpNothing) {
 }
 
 // A wall at 45 degrees as the beams draw it: a chain of cells that touch only at their corners,
-// the unknown outside beyond. A ray along the diagonal would step from a free cell to an unknown
-// one between two occupied ones.
+// the unknown outside beyond. A ray along the diagonal steps from a free cell to an unknown one
+// between two occupied ones; the opening test there sees both.
 TEST(ExplorationGoal, ADiagonalWallDrawnCornerToCornerOpensUpNothing) {
   occupancy::OccupancyGrid2D g = MakeBelief(-0.5, -0.5, 4.0, 4.0, 0.05, CellState::kUnknown);
   const occupancy::GridGeometry& geo = g.geometry;
