@@ -44,6 +44,7 @@ struct AppConfig {
   planner::WallFollowerOptions wall_follower;   // the edge pass along the walls
   planner::RelocalizationOptions relocalization;  // finding the place again in the robot's own map
   planner::StartStretchOptions loop_closure;      // the edge pass recognising its start stretch
+  planner::RoomSegmentationOptions rooms;         // rooms of the belief (cleaner.room_first)
   planner::ApartmentCleanerOptions cleaner;     // the whole-apartment run
 
   // The sections in a fixed order: the order of `meander config --dump`.
@@ -70,6 +71,7 @@ struct AppConfig {
     s.push_back(MakeOptionSection("wall_follower", wall_follower));
     s.push_back(MakeOptionSection("relocalization", relocalization));
     s.push_back(MakeOptionSection("loop_closure", loop_closure));
+    s.push_back(MakeOptionSection("rooms", rooms));
     s.push_back(MakeOptionSection("cleaner", cleaner));
     return s;
   }

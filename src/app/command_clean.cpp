@@ -118,6 +118,7 @@ void RegisterCleanCommand(CLI::App& app) {
     c.cleaner.wall_follower = config.wall_follower;
     c.cleaner.relocalization = config.relocalization;
     c.cleaner.loop_closure = config.loop_closure;
+    c.cleaner.rooms = config.rooms;
     c.cleaner.wheel_calibration = config.wheel_calibration;
     c.cleaner.cleaner = config.cleaner;
     c.sim = config.sim;

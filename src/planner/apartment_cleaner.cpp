@@ -25,6 +25,14 @@
 namespace meander::planner {
 namespace {
 
+// Whether every point lies within radius of the points' mean.
+bool WithinRadiusOfMean(const std::deque<Eigen::Vector2d>& points, double radius) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : points) mean += p;
+  mean /= double(points.size());
+  return std::all_of(points.begin(), points.end(), [&](const Eigen::Vector2d& p) { return (p - mean).norm() <= radius; });
+}
+
 homing::HomingPrediction Predict(const Pose2& landmark, const Pose2& current) {
   homing::HomingPrediction p;
   p.home_angle = WrapAngle(std::atan2(landmark.y - current.y, landmark.x - current.x) - current.theta);
@@ -440,6 +448,7 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
   bool stuck = false, lost = false, met_trail = false;
   compass_disagreement_ = 0.0;
   std::deque<double> recent_bumps;  // travelled [m] at each bump
+  std::deque<Eigen::Vector2d> bump_places;  // the estimate at the last edge_cage_bumps bumps
   AxisWallOptions axis_options;
   axis_options.heading_tolerance = config_.cleaner.edge_axes_tolerance;
   AxisWallTracker axis_walls(axis_options, dock_.theta, side);
@@ -470,15 +479,25 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
       // back out the way it came and go round, or, at the last wedge, end the pass here.
       while (!recent_bumps.empty() && recent_bumps.front() < travelled - config_.cleaner.edge_stuck_distance)
         recent_bumps.pop_front();
-      if (int(recent_bumps.size()) >= config_.cleaner.edge_stuck_bumps) {
+      bump_places.push_back(filter_.Estimate().position());
+      if (int(bump_places.size()) > config_.cleaner.edge_cage_bumps) bump_places.pop_front();
+      const bool caged = config_.cleaner.edge_cage_bumps > 0 && int(bump_places.size()) == config_.cleaner.edge_cage_bumps &&
+                         WithinRadiusOfMean(bump_places, config_.cleaner.edge_cage_radius);
+      if (int(recent_bumps.size()) >= config_.cleaner.edge_stuck_bumps || caged) {
         if (++wedges >= config_.cleaner.edge_wedges) {
           stuck = true;
           break;
         }
         recent_bumps.clear();
-        const RetracePath back = Retrace(config_.cleaner.edge_wedge_retreat);
+        bump_places.clear();
         SetTransit(TransitPurpose::kRetreat);
-        if (back.points.size() >= 2) FollowRetrace(back, on_cycle, &close_follower_);
+        if (caged) {
+          // The way it came leads through a gap between legs it cannot aim at from here.
+          Escape(on_cycle);
+        } else {
+          const RetracePath back = Retrace(config_.cleaner.edge_wedge_retreat);
+          if (back.points.size() >= 2) FollowRetrace(back, on_cycle, &close_follower_);
+        }
         SetMode(CleanerMode::kEdge);
         follower.Bypass(config_.cleaner.edge_bypass_offset, config_.cleaner.edge_bypass_length);
         bumped = robot_.Bumped();
@@ -784,6 +803,7 @@ void ApartmentCleaner::Escape(const std::function<void(const CleanerStatus&)>& o
   WedgeEscapeOptions o;
   o.tries = config_.cleaner.escape_tries;
   o.run = config_.cleaner.escape_run;
+  o.recentre_every = config_.cleaner.escape_recentre;
   o.speed = config_.follower.speed;
   o.turn_speed = config_.follower.turn_speed;
   const auto cycle = [&](const WheelOdometry& odo, bool driving) {
@@ -962,6 +982,13 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
 
     const Pose2 est = filter_.Estimate();
     const std::vector<PartCandidate> border_cands = std::move(cands);
+    // Finish the room first: the candidates starting in the robot's room go first, each group in
+    // the objective's order (choose() takes the first it can plan a way to).
+    std::optional<RoomMap> rooms;
+    if (config_.cleaner.room_first) rooms = SegmentRooms(grid, config_.rooms);
+    auto room_first = [&](std::vector<RankedCandidate>& r) {
+      if (rooms) PutRobotsRoomFirst(r, *rooms, est.position());
+    };
     std::vector<RankedCandidate> ranked;
     const RankedCandidate* chosen = nullptr;
     TransitResult plan;
@@ -996,6 +1023,7 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
         all.insert(all.end(), ff.begin(), ff.end());
       }
       ranked = RankCandidates(all, *costs, objective);
+      room_first(ranked);
       decision.ranked += int(ranked.size());
       choose();
       if (!chosen && config_.cleaner.free_floor_fallback && !config_.cleaner.free_floor_always) {
@@ -1006,6 +1034,7 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
         std::erase_if(ff, [this](const PartCandidate& c) { return Dropped(c); });
         decision.candidates += int(ff.size());
         ranked = RankCandidates(ff, *costs, objective);
+        room_first(ranked);
         decision.ranked += int(ranked.size());
         choose();
       }
@@ -1169,10 +1198,22 @@ std::string ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::func
   // A way home (planned or the trail) that bumps before it got anywhere is wedged against
   // something: find a way out before the next attempt (measured: apartment_a, noise model,
   // seed 2: twelve trails home bumping at once at the same place).
+  // So is one that bumps where an earlier attempt bumped: the body got partway out and hit the
+  // same thing again (measured: family apartment, perfect localisation, seed 1, session 29: under
+  // a child's chair, twenty trails home in a row drove 0.35 m into one gap between its legs,
+  // bumped there, and the next trail began by driving back under the chair; 1.7 simulated hours).
+  std::vector<Eigen::Vector2d> attempt_bumps;
   auto drive_home = [&](const std::vector<Eigen::Vector2d>& way) {
     const double before = transit_length_;
     const bool arrived = Follow(way, dock_.theta, on_cycle);
-    if (!arrived && bumped_ && transit_length_ - before < config_.cleaner.escape_distance) Escape(on_cycle);
+    if (!arrived && bumped_) {
+      const Eigen::Vector2d here = filter_.Estimate().position();
+      const bool again = std::any_of(attempt_bumps.begin(), attempt_bumps.end(), [&](const Eigen::Vector2d& b) {
+        return (b - here).norm() < config_.cleaner.escape_repeat_radius;
+      });
+      attempt_bumps.push_back(here);
+      if (transit_length_ - before < config_.cleaner.escape_distance || again) Escape(on_cycle);
+    }
     return arrived;
   };
   // Attempts that end where they began (within kNoProgress) in a row: the body is caged (between

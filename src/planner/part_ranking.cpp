@@ -19,4 +19,12 @@ std::vector<RankedCandidate> RankCandidates(const std::vector<PartCandidate>& ca
   return out;
 }
 
+void PutRobotsRoomFirst(std::vector<RankedCandidate>& ranked, const RoomMap& rooms, const Eigen::Vector2d& robot) {
+  const int here = rooms.RoomAt(robot);
+  if (here < 0) return;
+  std::stable_partition(ranked.begin(), ranked.end(), [&](const RankedCandidate& r) {
+    return rooms.RoomAt(r.candidate.start.position()) == here;
+  });
+}
+
 }  // namespace meander::planner

@@ -39,10 +39,13 @@ struct EscapeOutcome {
   int collisions = 0;
 };
 
-EscapeOutcome EscapeFromUnderTheChair(const world::FloorPlan& plan, const WedgeEscapeOptions& o, uint64_t seed) {
-  // Under the chair's centre, heading somewhere between two gaps (seed-dependent).
-  const Pose2 start(1.5 + 0.01 * std::sin(double(seed)), 1.5, 0.3 + 0.7 * double(seed % 5));
-  sim::SimulatedRobotOptions so;  // the paper's wheel noise
+EscapeOutcome EscapeFromUnderTheChair(const world::FloorPlan& plan, const WedgeEscapeOptions& o, uint64_t seed,
+                                      bool wheel_noise = true, const Eigen::Vector2d& offset = {0.0, 0.0}) {
+  // Under the chair's centre (or offset from it), heading somewhere between two gaps
+  // (seed-dependent).
+  const Pose2 start(1.5 + offset.x() + 0.01 * std::sin(double(seed)), 1.5 + offset.y(), 0.3 + 0.7 * double(seed % 5));
+  sim::SimulatedRobotOptions so;  // the paper's wheel noise, unless told otherwise
+  if (!wheel_noise) so.noise.eta_left = so.noise.eta_right = so.noise.epsilon = 0.0;
   const world::RangeSensorOptions ro;
   sim::SimulatedRobot robot(
       plan, RobotGeometry{}, so, start, seed,
@@ -72,6 +75,35 @@ TEST(EscapeWedge, GetsTheBodyOutFromUnderAChairOverManySeeds) {
   // Measured: 17 of 20 (48 tries from wherever the last bumped, the turns to within 0.05 rad: 2).
   EXPECT_GE(out, 15) << "of 20 seeds";
   EXPECT_EQ(reported, out);
+}
+
+// Wheels that move exactly as commanded (`meander clean --localization perfect`): no noise shifts
+// the body between tries; the bumps, which stop a drive within a cycle, do. Measured: out in 20
+// of 20.
+TEST(EscapeWedge, GetsOutFromUnderAChairWithWheelsWithoutNoise) {
+  const world::FloorPlan plan = RoomWithAChair();
+  int out = 0, reported = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const EscapeOutcome r = EscapeFromUnderTheChair(plan, WedgeEscapeOptions{}, seed, false);
+    out += r.truly_out;
+    reported += r.reported_out;
+  }
+  EXPECT_GE(out, 15) << "of 20 seeds";
+  EXPECT_EQ(reported, out);
+}
+
+// Off the middle, toward a leg, with wheels without noise: where the family apartment's perfect
+// run, seed 1 (session 29), spent 150 tries and 12 simulated minutes under a child's chair, 0.1 m
+// from its centre, without getting out. No straight drive from there passes a gap, and every try
+// drove back to where it began.
+TEST(EscapeWedge, GetsOutFromOffTheMiddleOfTheCageWithWheelsWithoutNoise) {
+  const world::FloorPlan plan = RoomWithAChair();
+  int out = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const Eigen::Vector2d offset = 0.07 * Eigen::Vector2d(std::cos(0.9 * double(seed)), std::sin(0.9 * double(seed)));
+    out += EscapeFromUnderTheChair(plan, WedgeEscapeOptions{}, seed, false, offset).truly_out;
+  }
+  EXPECT_GE(out, 15) << "of 20 seeds";
 }
 
 // The escape before session 20: eight headings, out after 0.05 m without a bump. Under a chair

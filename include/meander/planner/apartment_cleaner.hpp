@@ -37,6 +37,7 @@
 #include "meander/planner/path_follower.hpp"
 #include "meander/planner/relocalization.hpp"
 #include "meander/planner/retrace.hpp"
+#include "meander/planner/room_segmentation.hpp"
 #include "meander/planner/start_stretch_matcher.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 #include "meander/planner/transit_planner.hpp"
@@ -119,6 +120,10 @@ struct ApartmentCleanerOptions {
   // Free-floor candidates compete with the border candidates at every decision (not only when
   // no border candidate is worth a part).
   bool free_floor_always = false;
+  // Finish the room first: while a candidate worth a part starts in the room the robot stands in
+  // (SegmentRooms on the belief, options `rooms`), the best of those is taken before any
+  // elsewhere (issue 5: "covered room by room"). Off: the objective alone chooses.
+  bool room_first = false;
   // A first lane along a wall (BorderKind::kAlongWall) is corrected by the range sensors against
   // that wall (§3.4), like part 0's; off: by homing against nearby nodes.
   bool wall_lanes = true;
@@ -163,15 +168,23 @@ struct ApartmentCleanerOptions {
   // [m] a way home that bumps before this is wedged: Escape(). Under a chair the body drives up
   // to 0.1-0.2 m before a leg stops it.
   double escape_distance = 0.3;
+  // [m] a way home that bumps this near where an earlier attempt of the same drive bumped is
+  // wedged too, however far it drove: half out of a cage, it hit the same leg again (0: only
+  // escape_distance says so).
+  double escape_repeat_radius = 0.15;
   // Escape() (planner/wedge_escape.hpp) turns to escape_tries headings in turn (golden-angle
   // steps, so that no two repeat) and drives each until it bumps or has run escape_run, then back.
   // Only a run that long says the body is out: under a chair (legs 0.34 m apart, 5 mm to spare
   // each side) the body moves a few cm in any direction without a bump and is out only 0.39 m
   // from the chair's centre. Before (eight headings, out after 0.05 m), bodies under chairs
   // "escaped" inside the cage and never got home (apartment_a seed 7, family seed 6, min-warping,
-  // session 20).
-  double escape_run = 0.4;            // [m]
+  // session 20). From the cage's far side the way out is 0.39 + 0.13 m: 0.4 m there reported
+  // the body out while it stood in a gap (family apartment, perfect localisation, seed 1, session
+  // 29), so 0.6. Every escape_recentre tries (from the first) it probes the free space around it
+  // and moves to its middle (WedgeEscapeOptions::recentre_every).
+  double escape_run = 0.6;            // [m]
   int escape_tries = 150;
+  int escape_recentre = 6;
   double return_time = 1800.0;        // [s] the way home may run this long beyond max_sim_time
   bool dock_homing = true;
   double dock_homing_step = 0.1;    // [m]
@@ -245,6 +258,16 @@ struct ApartmentCleanerOptions {
   double edge_loop_overlap = 0.6;    // [m] and goes on this far past it
   int edge_stuck_bumps = 6;          // this many bumps within edge_stuck_distance of travel: wedged
   double edge_stuck_distance = 0.3;  // [m]
+  // Caged: the last edge_cage_bumps bumps all within edge_cage_radius of their mean place, however
+  // far the pass drove between them (under a chair, bouncing off its legs: family apartment,
+  // perfect localisation, seed 1, session 29, 75 bumps in 240 s, never 6 within 0.3 m of travel).
+  // The body escapes (Escape(), as on the way home) and goes round as after a wedge. The escape
+  // turns and drives with no correction, and an estimate on the filter may not survive it: with
+  // 12 bumps within 0.25 m, family apartment, noise model, seed 4, the pass ended "lost" after
+  // 53 m (coverage 93.4 -> 85.5 %), with 20 within 0.2 m it never escaped and went on as before;
+  // the caged pass above escaped with both. 0: off.
+  int edge_cage_bumps = 20;
+  double edge_cage_radius = 0.2;     // [m]
   // Wedged (between a wall and a chair leg, in a gap a hair narrower than the body), the body
   // backs out edge_wedge_retreat along its trail and goes on round what wedged it, the wall
   // followed edge_bypass_offset further off for edge_bypass_length; the pass ends only at the
@@ -429,7 +452,9 @@ struct ApartmentCleanerOptions {
     v("return_stuck_attempts", return_stuck_attempts, 1, 1000, "the way home gives up after this many attempts in a row that end within 0.1 m of where they began (5)");
     v("return_retraces", return_retraces, 0, 30, "retraces of the way it came (0.5, 1, 2, ... m) before the trail home when no way home can be planned (7: up to 32 m; before session 21: 3)");
     v("escape_distance", escape_distance, 0.0, 1.0, "a way home bumping before this is wedged: Escape() [m] (0.3)");
-    v("escape_run", escape_run, 0.01, 2.0, "a wedged body is out after a drive this long without a bump [m] (0.4)");
+    v("escape_repeat_radius", escape_repeat_radius, 0.0, 2.0, "a way home bumping this near an earlier attempt's bump is wedged too [m] (0.15; 0: off)");
+    v("escape_run", escape_run, 0.01, 2.0, "a wedged body is out after a drive this long without a bump [m] (0.6)");
+    v("escape_recentre", escape_recentre, 0, 1000, "a wedged body moves to the middle of its free space before every this many tries (6; 0: never)");
     v("escape_tries", escape_tries, 1, 1000, "headings a wedged body tries, each driven until a bump or escape_run (150)");
     v("return_time", return_time, 0.0, 1e6, "the way home may run this long beyond max_sim_time [s] (1800)");
     v("dock_homing", dock_homing, "the last metres home by visual homing on the view stored at the dock (on)");
@@ -445,6 +470,7 @@ struct ApartmentCleanerOptions {
     v("mark_contacts", mark_contacts, "a bump marks the contact ahead on the body's rim as occupied (off: fewer collisions, less coverage)");
     v("wall_lanes", wall_lanes, "first lanes along walls use range-sensor correction against the wall (on)");
     v("free_floor_always", free_floor_always, "free-floor candidates compete at every decision, not only as a fallback");
+    v("room_first", room_first, "candidates in the robot's room (rooms of the belief) before any elsewhere (off)");
     v("tight_margin", tight_margin, -0.15, 0.5, "transit margin when nothing is reachable with transit.margin [m] (-0.04)");
     v("sweeps", sweeps, "sweep up the floor the parts left (along walls, corners, passages) before going home (on)");
     v("max_sweeps", max_sweeps, 0, 100000, "sweeps per run at most (400)");
@@ -475,6 +501,8 @@ struct ApartmentCleanerOptions {
     v("edge_homing", edge_homing, "homing corrections on the edge pass (off: only measured, for the lost test and the relocalization)");
     v("edge_lost_disagreement", edge_lost_disagreement, 0.0, 3.2, "mean homing compass disagreement (each clipped at 0.5) that ends the edge pass as lost [rad] (0.4)");
     v("edge_stuck_distance", edge_stuck_distance, 0.0, 100.0, "travel within which edge_stuck_bumps mean wedged [m] (0.3)");
+    v("edge_cage_bumps", edge_cage_bumps, 0, 100000, "bumps all within edge_cage_radius of their mean that mean the edge pass is caged: escape (20; 0: off)");
+    v("edge_cage_radius", edge_cage_radius, 0.0, 5.0, "... radius [m] (0.2)");
     v("edge_wedges", edge_wedges, 1, 1000, "the edge pass ends at this many wedges; before, it backs out and goes round (4)");
     v("edge_wedge_retreat", edge_wedge_retreat, 0.0, 5.0, "backed out along the trail when wedged [m] (0.4)");
     v("edge_bypass_offset", edge_bypass_offset, 0.0, 1.0, "after a wedge the wall is followed this much further off [m] (0.15)");
@@ -510,6 +538,7 @@ struct ApartmentCleanerConfig {
   localization::WheelCalibrationOptions wheel_calibration;
   RelocalizationOptions relocalization;
   StartStretchOptions loop_closure;
+  RoomSegmentationOptions rooms;
   ApartmentCleanerOptions cleaner;
 };
 

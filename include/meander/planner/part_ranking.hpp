@@ -8,6 +8,7 @@
 
 #include "meander/planner/part_candidate.hpp"
 #include "meander/planner/part_objective.hpp"
+#include "meander/planner/room_segmentation.hpp"
 #include "meander/planner/transit_cost_map.hpp"
 
 namespace meander::planner {
@@ -21,5 +22,10 @@ struct RankedCandidate {
 // Worthwhile, reachable candidates, best score first (ties keep the generator's order).
 std::vector<RankedCandidate> RankCandidates(const std::vector<PartCandidate>& candidates,
                                             const TransitCostMap& costs, const PartObjective& objective);
+
+// Finish the room first (ApartmentCleanerOptions::room_first): the candidates whose first lane
+// starts in the robot's room move ahead of all others, each group keeping its order. Unchanged
+// when the robot stands on no room's floor.
+void PutRobotsRoomFirst(std::vector<RankedCandidate>& ranked, const RoomMap& rooms, const Eigen::Vector2d& robot);
 
 }  // namespace meander::planner

@@ -21,11 +21,18 @@ namespace meander::planner {
 // what shifts the body between tries); 2 with 48 tries that did not drive back to their start.
 struct WedgeEscapeOptions {
   int tries = 150;             // headings tried, golden-angle steps from the start heading
-  double run = 0.4;            // [m] a drive this long without a bump says the body is out
+  double run = 0.6;            // [m] a drive this long without a bump says the body is out
   double speed = 0.1;          // [m/s] forward speed of the drives (and back)
   double turn_speed = 0.1;     // [m/s] wheel speed of the turns on the spot
   double turn_tolerance = 0.02;  // [rad] a turn ends this near its heading (estimate)
   int max_turn_cycles = 200;   // and after this many cycles at the latest
+  // Before the first try and then after every this many, the body probes the free space around
+  // it and moves to its middle, from which the cage's gaps lie straight ahead at some heading.
+  // Without it every try drives back to the first one's start, and from a start off the middle
+  // no straight drive passes a gap; only wheel noise moved the start (measured,
+  // tests/planner/wedge_escape_test.cpp, 0.07 m off the middle, wheels without noise: out in 2
+  // of 20 without it). 0: never.
+  int recentre_every = 6;
 };
 
 // One cycle of motion happened: its odometry, and whether it was a drive (not a turn).
@@ -35,7 +42,9 @@ using EscapeCycle = std::function<void(const WheelOdometry& odometry, bool drivi
 // evenly however many are tried), turning on the spot to each (the disk touches nothing while it
 // turns) and driving until the bumper fires or options.run is driven; after a bump it drives
 // back as far as it came, so that every try starts from about the same place. Every cycle goes
-// through the filter's prediction (k_odo of the filter's options) and then on_cycle. Returns true
+// through the filter's prediction (k_odo of the filter's options) and then on_cycle. Every
+// options.recentre_every tries, from the first on, it probes and moves to the middle of the free
+// space around it. Returns true
 // at the first drive that ran its whole length; false when every try bumped or `stop` said so.
 bool EscapeWedge(const WedgeEscapeOptions& options, control::RobotInterface& robot,
                  localization::ParticleFilter& filter, double half_axle, const EscapeCycle& on_cycle,
