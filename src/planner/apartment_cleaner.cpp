@@ -1203,6 +1203,7 @@ std::string ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::func
   // a child's chair, twenty trails home in a row drove 0.35 m into one gap between its legs,
   // bumped there, and the next trail began by driving back under the chair; 1.7 simulated hours).
   std::vector<Eigen::Vector2d> attempt_bumps;
+  int plain_plans = 0;  // ways home planned on the belief alone
   auto drive_home = [&](const std::vector<Eigen::Vector2d>& way) {
     const double before = transit_length_;
     const bool arrived = Follow(way, dock_.theta, on_cycle);
@@ -1234,7 +1235,19 @@ std::string ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::func
     // A planned path on the belief, around what the way home has bumped into so far ...
     const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), contacts_before);
     const FootprintChecker checker(grid, config_.robot.radius());
-    const TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
+    TransitResult plan = plan_to(checker, filter_.Estimate().position(), dock_.position());
+    if (!plan.ok() && plain_plans < config_.cleaner.return_plain_plans && contacts_.size() > contacts_before) {
+      ++plain_plans;
+      // ... or, when those contacts close the way, on the belief alone: a contact is marked on
+      // the rim ahead +-25 degrees, and bumps on a door's jamb mark cells in the door (measured:
+      // apartment_a, perfect localisation, seed 3 with low_repeat.yaml, session 29: no plan
+      // through the hall door, and every trail home cut the jamb's corner; the run ended 4.9 m
+      // from the dock). Once or so: where the contacts mark a real obstacle the belief lacks (a
+      // chair's leg), every such plan drives into it again (apartment_a, min-warping, seed 2: the
+      // twenty attempts spent, 3.6 m from the dock).
+      const FootprintChecker plain(BeliefGrid(), config_.robot.radius());
+      plan = plan_to(plain, filter_.Estimate().position(), dock_.position());
+    }
     if (plan.ok()) {
       there = drive_home(plan.path);
       if (!there && !progressed()) return "stuck";
