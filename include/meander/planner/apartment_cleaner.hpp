@@ -166,8 +166,12 @@ struct ApartmentCleanerOptions {
   // 3.5 m in all and 20 trails home, each cutting a corner through the legs, got it nowhere).
   int return_retraces = 7;
   // When the way home's own bumper contacts leave no planned way, it is planned on the belief
-  // alone, up to this many times, before the retraces and the trail (0: never).
-  int return_plain_plans = 1;
+  // alone, up to this many times, before the retraces and the trail (0: never). Measured
+  // (docs/RESULTS.md, session 29) with 1: home in apartment_a, perfect localisation, seed 3 with
+  // configs/low_repeat.yaml (4.9 m out without it), min-warping seeds 1-10 unchanged within
+  // 0.2 points, but with the noise model apartment_a 45 more collisions a run and seed 6 not
+  // home: contacts at a drifted estimate are often real obstacles the belief lacks. So 0.
+  int return_plain_plans = 0;
   // [m] a way home that bumps before this is wedged: Escape(). Under a chair the body drives up
   // to 0.1-0.2 m before a leg stops it.
   double escape_distance = 0.3;
@@ -454,7 +458,7 @@ struct ApartmentCleanerOptions {
     v("return_attempts", return_attempts, 1, 1000, "attempts to get home (planned path, else the trail), each after a bump (20)");
     v("return_stuck_attempts", return_stuck_attempts, 1, 1000, "the way home gives up after this many attempts in a row that end within 0.1 m of where they began (5)");
     v("return_retraces", return_retraces, 0, 30, "retraces of the way it came (0.5, 1, 2, ... m) before the trail home when no way home can be planned (7: up to 32 m; before session 21: 3)");
-    v("return_plain_plans", return_plain_plans, 0, 1000, "times the way home is planned on the belief alone when its own contacts leave no way (1)");
+    v("return_plain_plans", return_plain_plans, 0, 1000, "times the way home is planned on the belief alone when its own contacts leave no way (0: never)");
     v("escape_distance", escape_distance, 0.0, 1.0, "a way home bumping before this is wedged: Escape() [m] (0.3)");
     v("escape_repeat_radius", escape_repeat_radius, 0.0, 2.0, "a way home bumping this near an earlier attempt's bump is wedged too [m] (0.15; 0: off)");
     v("escape_run", escape_run, 0.01, 2.0, "a wedged body is out after a drive this long without a bump [m] (0.6)");
