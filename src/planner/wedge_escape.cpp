@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
+#include <utility>
 
 #include "meander/control/lane_controller.hpp"
 #include "meander/core/angles.hpp"
