@@ -1,14 +1,13 @@
 #include "meander/eval/coverage.hpp"
 
-#include <cassert>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
-#include <functional>
 #include <optional>
-
-#include "meander/core/angles.hpp"
 #include <vector>
 
+#include "meander/core/angles.hpp"
+#include "meander/eval/wall_axis.hpp"
 #include "meander/occupancy/distance_transform.hpp"
 
 namespace meander::eval {
@@ -79,50 +78,6 @@ std::vector<uint8_t> ReachableCentres(const occupancy::GridGeometry& g, const st
     }
   }
   return reached;
-}
-
-// The plan's dominant wall direction modulo 90 degrees [rad, in [0, pi/2)]: rooms are mostly
-// rectangles, whatever the map's rotation. The distance field's gradient beside walls (clearance
-// 0.1 ... 0.6 m) votes in 1-degree bins of 4θ (so that θ and θ + 90° agree); the peak is then
-// refined by a mean shift. nullopt without a clear peak
-// (a quarter of the votes at least).
-std::optional<double> DominantWallDirection(const occupancy::GridGeometry& g,
-                                            const std::function<double(int, int)>& clearance) {
-  constexpr int kBins = 90;
-  std::vector<double> votes(kBins, 0.0);
-  std::vector<double> angles;  // gradient directions of the voting cells, modulo 90 degrees
-  for (int r = 1; r + 1 < g.height; ++r)
-    for (int c = 1; c + 1 < g.width; ++c) {
-      const double cl = clearance(c, r);
-      if (cl < 0.1 || cl > 0.6) continue;
-      const Eigen::Vector2d grad(clearance(c + 1, r) - clearance(c - 1, r), clearance(c, r + 1) - clearance(c, r - 1));
-      if (grad.norm() < 1.5 * g.resolution) continue;  // a ridge between two walls, not beside one
-      double a = std::fmod(std::atan2(grad.y(), grad.x()), 0.5 * kPi);
-      if (a < 0) a += 0.5 * kPi;
-      angles.push_back(a);
-      votes[std::min(kBins - 1, int(a / (0.5 * kPi) * kBins))] += 1.0;
-    }
-  if (angles.empty()) return std::nullopt;
-  int peak = 0;
-  double peak_votes = -1.0;
-  for (int b = 0; b < kBins; ++b) {
-    const double v = votes[(b + kBins - 1) % kBins] + votes[b] + votes[(b + 1) % kBins];
-    if (v > peak_votes) peak_votes = v, peak = b;
-  }
-  if (peak_votes < 0.25 * double(angles.size())) return std::nullopt;
-  // Mean shift from the peak's bin with a shrinking window: the votes of a straight wall in the
-  // map's axes are exact, those of corners and ragged walls spread over a few degrees.
-  double axis = (peak + 0.5) * (0.5 * kPi) / kBins;
-  for (const double window_deg : {3.0, 2.0, 1.0, 0.5, 0.5}) {
-    double sx = 0.0, sy = 0.0;
-    for (const double a : angles)
-      if (std::abs(AngleDiff(4.0 * a, 4.0 * axis)) <= 4.0 * DegToRad(window_deg))
-        sx += std::cos(4.0 * a), sy += std::sin(4.0 * a);
-    if (sx == 0.0 && sy == 0.0) break;
-    axis = 0.25 * std::atan2(sy, sx);
-  }
-  if (axis < 0) axis += 0.5 * kPi;
-  return axis;
 }
 
 }  // namespace
@@ -254,7 +209,7 @@ std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOpti
   };
   constexpr double kAlong = 0.4;  // [m]
   const double kSnap = DegToRad(10.0);
-  const std::optional<double> axis = DominantWallDirection(g, clearance);
+  const std::optional<double> axis = DominantWallDirection(g, blocked);
   struct WallFit {
     double heading = 0.0;
     double deviation = 0.0;  // range of the clearance within kAlong along the heading [m]
