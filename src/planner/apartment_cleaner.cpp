@@ -83,6 +83,7 @@ ApartmentCleaner::ApartmentCleaner(const ApartmentCleanerConfig& config, control
   config_.part.max_lanes = config.cleaner.part_lanes;
   config_.part.front_stop = config.cleaner.front_stop;
   config_.part.wall_bend_limit = config.cleaner.wall_bend_limit;
+  config_.part.lane_distance = config.cleaner.lane_distance;
   time_limit_ = config.cleaner.max_sim_time;
   if (config.cleaner.calibrate_wheels) filter_.EnableWheelCalibration(config.wheel_calibration);
   // Sweeps and the way back are followed closely (they hug walls, lead between chair legs).

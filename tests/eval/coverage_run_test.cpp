@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+
+#include <nlohmann/json.hpp>
 
 #include "meander/core/angles.hpp"
 #include "meander/world/floor_plan_builder.hpp"
@@ -408,6 +411,32 @@ TEST(RunCleaning, TheEdgePassRecognisesItsStartAndRedrawsItselfInPlace) {
   EXPECT_NEAR(closed.belief.coverage, open.belief.coverage, 0.005);
   EXPECT_NEAR(closed.truth.coverage, open.truth.coverage, 0.01);
   EXPECT_EQ(open.edge_pass.loop_closure.references, 0);
+}
+
+// cleaner.lane_distance sets a clean run's lanes apart, not part.lane_distance (the paper's
+// single-part experiment): one part in an empty room, lanes 0.27 m apart in truth.
+TEST(RunCleaning, ThePartsLanesAreTheCleanersLaneDistanceApart) {
+  const world::FloorPlan plan = world::MakeRectangleRoom(3.0, 2.5, 2.5, 0.02);
+  CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+  c.cleaner.cleaner.lane_distance = 0.27;
+  c.cleaner.part.lane_distance = 0.5;  // ignored by clean runs
+  c.cleaner.cleaner.max_parts = 1;
+  c.cleaner.cleaner.edge_pass = false;
+  c.cleaner.cleaner.sweeps = false;
+  const CleaningRunResult r = RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  const nlohmann::json map = nlohmann::json::parse(r.topomap_json);
+  std::map<int, std::pair<double, int>> lane_x;  // lane -> (sum of true x, nodes)
+  for (const auto& n : map["nodes"])
+    if (n["part"] == 0) {
+      auto& [sum, count] = lane_x[n["lane"].get<int>()];
+      sum += n["truth"][0].get<double>();
+      ++count;
+    }
+  ASSERT_GE(lane_x.size(), 5u);
+  for (int lane = 1; lane + 1 < int(lane_x.size()); ++lane) {
+    const double x0 = lane_x[lane - 1].first / lane_x[lane - 1].second, x1 = lane_x[lane].first / lane_x[lane].second;
+    EXPECT_NEAR(std::abs(x1 - x0), 0.27, 0.01) << "lanes " << lane - 1 << " and " << lane;
+  }
 }
 
 }  // namespace

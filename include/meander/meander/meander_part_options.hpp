@@ -38,7 +38,7 @@ struct MeanderPartOptions {
 
   template <class V>
   void Visit(V& v) {
-    v("lane_distance", lane_distance, 0.05, 2.0, "inter-lane distance [m] (paper §4.1: 0.3)");
+    v("lane_distance", lane_distance, 0.05, 2.0, "inter-lane distance [m] (paper §4.1: 0.3; clean runs: cleaner.lane_distance)");
     v("node_distance", node_distance, 0.01, 1.0, "map node / homing correction spacing D [m] (§3.3: 0.1)");
     v("max_snapshots", max_snapshots, 2, 10000, "snapshots per lane (§8.2: 20)");
     v("max_lanes", max_lanes, 1, 10000, "lanes per part (§8.2: 14)");

@@ -58,6 +58,13 @@ struct ApartmentCleanerOptions {
   // this from the obstacle beside them: the port reaches the floor along walls only this close.
   double wall_clearance = 0.03;
   int part_lanes = 100;               // max lanes per part in a clean run (the §8.2 experiment: 14)
+  // [m] lane distance of a clean run's parts, and the offset of a part's first lane from the
+  // border nodes it starts beside (the part's and the candidates' lane_distance). The paper's
+  // 0.3 m equals the port's width, so every centimetre a true lane strays from its neighbour
+  // leaves a line of floor between them unswept, and the belief's cleaned map, drawn at the
+  // estimates, keeps such lines where estimates of neighbouring lanes are a few centimetres
+  // apart; later parts chase both (session 22, session 30).
+  double lane_distance = 0.3;
   // [rad] a first lane along a wall ends where its range corrections turn the estimate by more
   // than this within part.wall_bend_window (MeanderPartOptions::wall_bend_limit, off in the
   // paper's part): apartments have docks and wall candidates beside islands, pillars and round
@@ -425,6 +432,7 @@ struct ApartmentCleanerOptions {
     v("front_stop", front_stop, 0.0, 2.0, "lanes end this close to the obstacle ahead in a clean run [m] (0.05; §8.3's part: 0.3)");
     v("wall_clearance", wall_clearance, 0.0, 0.5, "body clearance of lanes along walls and of closer last lanes [m] (0.03; 0 = the paper's part)");
     v("part_lanes", part_lanes, 1, 100000, "max lanes per part in a clean run (100; §8.2: 14)");
+    v("lane_distance", lane_distance, 0.05, 2.0, "lane distance of a clean run's parts and first-lane offset from border nodes [m] (0.3; the part's lane_distance is for `meander part`)");
     v("wall_lost_distance", wall_lost_distance, 0.0, 100.0, "the first lane from the dock ends after this much travel without the side beams seeing the wall it follows [m] (1; 0: never, as in the paper's part)");
     v("wall_bend_limit", wall_bend_limit, 0.0, 3.2, "a first lane along a wall ends where its range corrections turn the estimate by more than this within part.wall_bend_window in a clean run [rad] (0.3; 0: off, as in the paper's part)");
     v("port_width", port_width, 0.05, 2.0, "suction port width for the belief of what was cleaned [m] (DESIGN.md §5: 0.3)");

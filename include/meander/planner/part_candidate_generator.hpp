@@ -58,7 +58,7 @@ struct PartCandidateOptions {
 
   template <class V>
   void Visit(V& v) {
-    v("lane_distance", lane_distance, 0.05, 2.0, "lane distance and first-lane offset from border nodes [m] (§4.1, §10.1: 0.3)");
+    v("lane_distance", lane_distance, 0.05, 2.0, "lane distance and first-lane offset from border nodes [m] (§4.1, §10.1: 0.3; clean runs: cleaner.lane_distance)");
     v("port_width", port_width, 0.05, 2.0, "suction port width for the gain estimate [m] (DESIGN.md §5: 0.3)");
     v("lane_margin", lane_margin, 0.0, 0.5, "clearance beyond the body a candidate lane needs [m] (0.02)");
     v("min_lane_length", min_lane_length, 0.1, 10.0, "shortest first lane of a candidate [m] (0.6)");
