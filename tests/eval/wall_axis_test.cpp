@@ -3,24 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "meander/core/angles.hpp"
 #include "meander/eval/coverage.hpp"
-#include "meander/occupancy/distance_transform.hpp"
 #include "meander/world/floor_plan_builder.hpp"
 
 namespace meander::eval {
 namespace {
 
-// A plan's blocked mask and clearance field, as ChooseDock builds them.
+// A plan's grid and blocked mask, as ChooseDock builds them.
 struct PlanFields {
   occupancy::GridGeometry g;
   std::vector<uint8_t> blocked;
-  std::vector<float> dist;
-  double Clearance(int c, int r) const {
-    const double to_edge = g.resolution * std::min({c, r, g.width - 1 - c, g.height - 1 - r});
-    return std::min(double(dist[g.Index(c, r)]) - 0.5 * g.resolution, to_edge);
-  }
 };
 
 PlanFields Fields(const world::FloorPlan& plan) {
@@ -28,7 +24,6 @@ PlanFields Fields(const world::FloorPlan& plan) {
   f.g = ToOccupancyGeometry(plan.grid);
   f.blocked.resize(f.g.size());
   for (size_t i = 0; i < f.blocked.size(); ++i) f.blocked[i] = plan.BlocksBelow(i, 0.1);
-  f.dist = occupancy::DistanceToMask(f.g, f.blocked);
   return f;
 }
 
