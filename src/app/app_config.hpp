@@ -7,6 +7,7 @@
 
 #include "meander/core/options.hpp"
 #include "meander/core/robot_geometry.hpp"
+#include "meander/eval/ideal_coverage.hpp"
 #include "meander/control/lane_controller.hpp"
 #include "meander/homing/min_warp_options.hpp"
 #include "meander/localization/particle_filter_options.hpp"
@@ -46,6 +47,7 @@ struct AppConfig {
   planner::StartStretchOptions loop_closure;      // the edge pass recognising its start stretch
   planner::RoomSegmentationOptions rooms;         // rooms of the belief (cleaner.room_first)
   planner::ApartmentCleanerOptions cleaner;     // the whole-apartment run
+  eval::IdealCoverageOptions ideal;             // `meander ideal`: the yardstick run on the true floor
 
   // The sections in a fixed order: the order of `meander config --dump`.
   std::vector<OptionSection> Sections() {
@@ -73,6 +75,7 @@ struct AppConfig {
     s.push_back(MakeOptionSection("loop_closure", loop_closure));
     s.push_back(MakeOptionSection("rooms", rooms));
     s.push_back(MakeOptionSection("cleaner", cleaner));
+    s.push_back(MakeOptionSection("ideal", ideal));
     return s;
   }
 };

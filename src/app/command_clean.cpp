@@ -16,6 +16,7 @@
 #include "meander/eval/coverage_run.hpp"
 #include "meander/io/atomic_file.hpp"
 #include "meander/occupancy/ros_map_writer.hpp"
+#include "dock_argument.hpp"
 #include "part_outputs.hpp"
 #include "plan_argument.hpp"
 
@@ -32,14 +33,6 @@ struct CleanFlags {
   double frame_interval = 60.0;  // [s] simulated time between frames
   bool homing_csv = false;       // write homing.csv (every homing result against the truth)
 };
-
-Pose2 ParseDock(const std::string& s) {
-  double x = 0, y = 0, th = 0;
-  char tail = 0;
-  if (std::sscanf(s.c_str(), "%lf,%lf,%lf%c", &x, &y, &th, &tail) != 3)
-    throw InputError("command line", "--dock", "'" + s + "' is not x,y,theta (metres, metres, radians)");
-  return {x, y, WrapAngle(th)};
-}
 
 std::string Fixed(double v, int digits) {
   char buf[64];
@@ -141,25 +134,9 @@ void RegisterCleanCommand(CLI::App& app) {
       c.cleaner.part.corrections = false;
       c.cleaner.cleaner.corrections = false;
     }
-    std::string dock_source = "--dock";
-    if (!clean->dock.empty()) {
-      c.dock = ParseDock(clean->dock);
-    } else if (plan.dock) {
-      c.dock = *plan.dock;
-      dock_source = "plan";
-    } else {
-      const auto d = eval::ChooseDock(plan, c.coverage);
-      if (!d) throw InputError(plan.source, "", "no collision-free position for the robot anywhere on the plan");
-      c.dock = *d;
-      dock_source = "chosen";
-    }
-    {
-      const eval::CleanableFloor f = eval::ComputeCleanableFloor(plan, c.dock, c.coverage);
-      if (!f.dock_reachable && f.cleanable_cells == 0)
-        throw InputError(dock_source == "plan" ? plan.source : "command line", dock_source == "plan" ? "dock" : "--dock",
-                         "the dock (" + Fixed(c.dock.x, 3) + ", " + Fixed(c.dock.y, 3) +
-                             ") is not a collision-free robot position");
-    }
+    const DockChoice dock = ResolveDock(clean->dock, plan, c.coverage);
+    c.dock = dock.pose;
+    const std::string& dock_source = dock.source;
     // The edge pass's loop closure compares views whatever the homing method (a camera is on
     // the robot; the noise model only needs no images for its homing).
     const auto renderer = MakeRendererFor(clean->homing, config, plan, config.cleaner.edge_loop_closure);

@@ -13,5 +13,6 @@ void RegisterShowCommand(CLI::App& app);
 void RegisterConvertCommand(CLI::App& app);
 void RegisterRenderCommand(CLI::App& app);
 void RegisterCleanCommand(CLI::App& app);
+void RegisterIdealCommand(CLI::App& app);
 
 }  // namespace meander::app

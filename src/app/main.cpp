@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   meander::app::RegisterConvertCommand(app);
   meander::app::RegisterRenderCommand(app);
   meander::app::RegisterCleanCommand(app);
+  meander::app::RegisterIdealCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
