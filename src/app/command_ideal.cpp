@@ -99,12 +99,15 @@ void RegisterIdealCommand(CLI::App& app) {
         {"missed_edge_m2", r.report.missed_edge_m2},
         {"path_length_m", r.path_length_m},
         {"transit_length_m", r.transit_length_m},
+        {"lane_length_m", r.lane_length_m},
         {"turn_angle_rad", r.turn_angle_rad},
         {"time_s", r.time_s},
         {"direction_deg", RadToDeg(r.direction)},
         {"cells", r.cells},
         {"lanes", r.lanes},
         {"cells_unreached", r.cells_unreached},
+        {"tour_length_m", r.tour_length_m},
+        {"greedy_tour_length_m", r.greedy_tour_length_m},
         {"wall_time_s", wall_s},
     };
     nlohmann::ordered_json by_cause = nlohmann::ordered_json::object();
@@ -121,7 +124,8 @@ void RegisterIdealCommand(CLI::App& app) {
         << Fixed(r.repeat_causes.m2[size_t(eval::RepeatCause::kParts)], 2) << " m^2, within a cell "
         << Fixed(r.repeat_causes.m2[size_t(eval::RepeatCause::kWithinPart)], 2) << " m^2)\n"
         << r.cells << " cells, " << r.lanes << " lanes along " << Fixed(RadToDeg(r.direction), 2) << " deg; path "
-        << Fixed(r.path_length_m, 1) << " m (transit " << Fixed(r.transit_length_m, 1) << " m), turns "
+        << Fixed(r.path_length_m, 1) << " m (lanes " << Fixed(r.lane_length_m, 1) << " m, transit "
+        << Fixed(r.transit_length_m, 1) << " m), turns "
         << Fixed(RadToDeg(r.turn_angle_rad), 0) << " deg, about " << Fixed(r.time_s / 60.0, 1) << " min\n";
     if (r.cells_unreached > 0) sum << r.cells_unreached << " cells could not be reached\n";
     sum << "dock (" << Fixed(dock.pose.x, 3) << ", " << Fixed(dock.pose.y, 3) << ", " << Fixed(dock.pose.theta, 3)

@@ -8,6 +8,7 @@
 #include "meander/core/angles.hpp"
 #include "meander/eval/wall_axis.hpp"
 #include "meander/occupancy/summed_area.hpp"
+#include "meander/planner/mode_tour.hpp"
 
 namespace meander::eval {
 namespace {
@@ -246,6 +247,28 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
     const bool forward = ((idx % 2) == 0) != flip;
     return forward ? std::pair{lane.a, lane.b} : std::pair{lane.b, lane.a};
   };
+  // Where a cell is left when entered in a mode: lane by lane across it, each from its end
+  // nearer to where the last one ended.
+  auto exit_of = [&](size_t c, int mode) {
+    Eigen::Vector2d at = lane_ends(cells[c], mode, 0).second;
+    for (size_t idx = 1; idx < cells[c].lanes.size(); ++idx) {
+      const auto [a, b] = lane_ends(cells[c], mode, idx);
+      at = (b - at).norm() < (a - at).norm() ? a : b;
+    }
+    return at;
+  };
+  auto clean_cell = [&](size_t c, int mode) {
+    drive.SetOwner(kTransitStretch);
+    go(lane_ends(cells[c], mode, 0).first);
+    drive.SetOwner(int(c));
+    for (size_t idx = 0; idx < cells[c].lanes.size(); ++idx) {
+      auto [a, b] = lane_ends(cells[c], mode, idx);
+      if (idx > 0 && (b - drive.pose().position()).norm() < (a - drive.pose().position()).norm()) std::swap(a, b);
+      if (!go(a)) break;
+      drive.DriveTo(b);
+      run.lane_length_m += (b - a).norm();
+    }
+  };
   std::vector<uint8_t> done(cells.size(), 0);
   size_t remaining = 0;
   for (size_t c = 0; c < cells.size(); ++c) {
@@ -253,38 +276,99 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
     remaining += !done[c];
   }
   const size_t total = remaining;
-  while (remaining > 0) {
-    const size_t from = ways.CellAt(drive.pose().position());
-    if (from == kNone) break;
-    ways.Update(*run.cleaned);
-    ways.Search(from);
-    double best = kInf;
-    size_t best_cell = kNone;
-    int best_entry = 0;
-    for (size_t c = 0; c < cells.size(); ++c) {
-      if (done[c]) continue;
-      for (int e = 0; e < 4; ++e) {
-        const size_t at = ways.CellAt(lane_ends(cells[c], e, 0).first);
-        const double d = at == kNone ? kInf : ways.Dist(at);
-        if (d < best) best = d, best_cell = c, best_entry = e;
+  auto report = [&] {
+    if (progress) progress(double(total - remaining) / double(std::max<size_t>(1, total)));
+  };
+  if (o.tour_cells > 0 && total <= size_t(o.tour_cells)) {
+    // The whole tour planned first (shortest ways, before anything is cleaned), then driven.
+    std::vector<size_t> items;
+    for (size_t c = 0; c < cells.size(); ++c)
+      if (!done[c]) items.push_back(c);
+    const size_t n = items.size();
+    std::vector<size_t> entry_cell(n * 4), exit_cell(n * 4);
+    for (size_t i = 0; i < n; ++i) {
+      for (int m = 0; m < 4; ++m) {
+        entry_cell[i * 4 + size_t(m)] = ways.CellAt(lane_ends(cells[items[i]], m, 0).first);
+        exit_cell[i * 4 + size_t(m)] = ways.CellAt(exit_of(items[i], m));
       }
     }
-    if (best_cell == kNone) break;
-    drive.SetOwner(kTransitStretch);
-    const Eigen::Vector2d entry = lane_ends(cells[best_cell], best_entry, 0).first;
-    for (const Eigen::Vector2d& p : ways.Way(drive.pose().position(), ways.CellAt(entry))) drive.DriveTo(p);
-    drive.DriveTo(entry);
-    drive.SetOwner(int(best_cell));
-    // Then lane by lane across the cell, each from its end nearer to where the last one ended.
-    for (size_t idx = 0; idx < cells[best_cell].lanes.size(); ++idx) {
-      auto [a, b] = lane_ends(cells[best_cell], best_entry, idx);
-      if (idx > 0 && (b - drive.pose().position()).norm() < (a - drive.pose().position()).norm()) std::swap(a, b);
-      if (!go(a)) break;
-      drive.DriveTo(b);
+    // dist[e][x]: from exit state e (n * 4 of them, then the dock) to entry state x.
+    std::vector<std::vector<double>> dist(n * 4 + 1, std::vector<double>(n * 4, kInf));
+    auto fill = [&](size_t row, size_t from) {
+      if (from == kNone) return;
+      ways.Search(from);
+      for (size_t x = 0; x < n * 4; ++x)
+        if (entry_cell[x] != kNone) dist[row][x] = ways.Dist(entry_cell[x]);
+    };
+    fill(n * 4, ways.CellAt(dock.position()));
+    std::vector<double> home(n * 4, kInf);  // ways are symmetric: exit to dock = dock to exit
+    {
+      const size_t d = ways.CellAt(dock.position());
+      if (d != kNone) {
+        ways.Search(d);
+        for (size_t x = 0; x < n * 4; ++x)
+          if (exit_cell[x] != kNone) home[x] = ways.Dist(exit_cell[x]);
+      }
     }
-    done[best_cell] = 1;
-    --remaining;
-    if (progress) progress(double(total - remaining) / double(std::max<size_t>(1, total)));
+    for (size_t e = 0; e < n * 4; ++e) {
+      // Exits of one cell often share a corner: search each corner once.
+      size_t same = e;
+      for (size_t f = e - e % 4; f < e; ++f)
+        if (exit_cell[f] == exit_cell[e]) same = f;
+      if (same != e) dist[e] = dist[same];
+      else fill(e, exit_cell[e]);
+      if (progress) progress(0.5 * double(e + 1) / double(n * 4));
+    }
+    // Cells the dock has no way to are left out (they count as unreached).
+    std::vector<size_t> reach;
+    for (size_t i = 0; i < n; ++i) {
+      bool any = false;
+      for (int m = 0; m < 4; ++m) any = any || dist[n * 4][i * 4 + size_t(m)] < kInf;
+      if (any) reach.push_back(i);
+    }
+    constexpr double kUnreachable = 1e9;  // [m] keeps the sums finite
+    auto finite = [](double v) { return v < kInf ? v : kUnreachable; };
+    planner::ModeTourProblem problem;
+    problem.items = int(reach.size());
+    problem.modes = 4;
+    problem.start_cost = [&](int i, int m) { return finite(dist[n * 4][reach[size_t(i)] * 4 + size_t(m)]); };
+    problem.cost = [&](int i, int mi, int j, int mj) {
+      return finite(dist[reach[size_t(i)] * 4 + size_t(mi)][reach[size_t(j)] * 4 + size_t(mj)]);
+    };
+    problem.end_cost = [&](int i, int m) { return finite(home[reach[size_t(i)] * 4 + size_t(m)]); };
+    const planner::ModeTour tour = planner::SolveModeTour(problem);
+    run.tour_length_m = tour.cost;
+    run.greedy_tour_length_m = tour.greedy_cost;
+    for (const planner::ModeTourStep& st : tour.steps) {
+      clean_cell(items[reach[size_t(st.item)]], st.mode);
+      done[items[reach[size_t(st.item)]]] = 1;
+      --remaining;
+      if (progress) progress(0.5 + 0.5 * double(total - remaining) / double(std::max<size_t>(1, total)));
+    }
+  } else {
+    // Nearest first: from where the last cell ended, the cell whose corner is cheapest to reach.
+    while (remaining > 0) {
+      const size_t from = ways.CellAt(drive.pose().position());
+      if (from == kNone) break;
+      ways.Update(*run.cleaned);
+      ways.Search(from);
+      double best = kInf;
+      size_t best_cell = kNone;
+      int best_entry = 0;
+      for (size_t c = 0; c < cells.size(); ++c) {
+        if (done[c]) continue;
+        for (int e = 0; e < 4; ++e) {
+          const size_t at = ways.CellAt(lane_ends(cells[c], e, 0).first);
+          const double d = at == kNone ? kInf : ways.Dist(at);
+          if (d < best) best = d, best_cell = c, best_entry = e;
+        }
+      }
+      if (best_cell == kNone) break;
+      clean_cell(best_cell, best_entry);
+      done[best_cell] = 1;
+      --remaining;
+      report();
+    }
   }
   run.cells_unreached = int(remaining);
   drive.SetOwner(kTransitStretch);

@@ -6,8 +6,9 @@
 //
 // The floor's collision-free robot centres (the cleanable floor's, CoverageOptions) are split
 // into boustrophedon cells (planner/boustrophedon_cells); the cells are cleaned one after the
-// other, each by its lanes driven back and forth with turns on the spot, the next cell always the
-// one whose nearest corner is cheapest to reach. Transits and lane switches take the cheapest
+// other, each by its lanes driven back and forth with turns on the spot, in the order and from
+// the corners of a tour planned over the cells' shortest ways (planner/mode_tour; on large plans
+// the nearest cell next). Transits and lane switches take the cheapest
 // way over the collision-free centres, where a metre over floor cleaned once (which the port
 // would make repeated) costs 1 + transit_repeat_weight and any other metre 1. Then home. The
 // true path is swept by the same port (occupancy::PortCoverage) and accounted exactly as a
@@ -39,6 +40,10 @@ struct IdealCoverageOptions {
   // Extra cost of a metre of transit over floor cleaned once (the share of the port's square
   // cleaned once), against 1 for any metre: 0 = shortest paths.
   double transit_repeat_weight = 3.0;
+  // Plans of at most this many cells get their whole tour planned first (the order of the cells
+  // and the corner each is entered at: planner/mode_tour, on shortest ways); larger plans, or 0,
+  // take the nearest cell next.
+  int tour_cells = 150;
   double step = 0.02;           // [m] between poses on straight stretches
   double turn_step_deg = 5.0;   // [deg] between poses in turns on the spot
   double speed = 0.1;           // [m/s] forward (the lane speed v0, paper §4.2)
@@ -51,6 +56,7 @@ struct IdealCoverageOptions {
       "lanes along this direction [deg]; -1: the dominant wall direction or across it, whichever repeats less");
     v("transit_repeat_weight", transit_repeat_weight, 0.0, 100.0,
       "extra cost of a transit metre over floor cleaned once (0: shortest paths)");
+    v("tour_cells", tour_cells, 0, 100000, "plans of at most this many cells get their tour planned first (0: nearest cell next)");
     v("step", step, 0.001, 0.1, "pose spacing on straight stretches [m]");
     v("turn_step_deg", turn_step_deg, 0.5, 45.0, "pose spacing in turns on the spot [deg]");
     v("speed", speed, 0.01, 2.0, "forward speed for the time estimate [m/s]");
@@ -67,7 +73,11 @@ struct IdealCoverageRun {
   double direction = 0.0;           // [rad] the lanes' direction used
   int cells = 0, lanes = 0;
   int cells_unreached = 0;          // cells no way led to (none on a connected floor)
+  // [m] the planned tour's ways between cells (shortest, dock to dock), and the nearest-first
+  // order's before the tour's moves improved it (0: no tour planned)
+  double tour_length_m = 0.0, greedy_tour_length_m = 0.0;
   double path_length_m = 0.0, transit_length_m = 0.0;
+  double lane_length_m = 0.0;       // of that, along the lanes (the rest of the cells' path: lane switches)
   double turn_angle_rad = 0.0;
   double time_s = 0.0;              // path / speed + turns / turn_rate
 };
