@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 
 #include "meander/core/angles.hpp"
@@ -189,6 +190,26 @@ class Driver {
     if (!path_.empty() && path_.back().part == kTransitStretch) transit_ += len;
   }
 
+  // Half a circle round `pivot` from the current position to the point opposite, bulging along
+  // the current heading (a U-turn whose port's inner end stays at the pivot).
+  void HalfCircle(const Eigen::Vector2d& pivot) {
+    const Eigen::Vector2d r0 = pose_.position() - pivot;
+    const double radius = r0.norm();
+    if (radius < 1e-9) return;
+    const Eigen::Vector2d h(std::cos(pose_.theta), std::sin(pose_.theta)), left(-r0.y(), r0.x());
+    const double sign = left.dot(h) >= 0.0 ? 1.0 : -1.0;
+    const int n = std::max(2, int(std::ceil(kPi * radius / o_.step)));
+    const double theta0 = pose_.theta;
+    for (int s = 1; s <= n; ++s) {
+      const double phi = sign * kPi * s / n;
+      const Eigen::Vector2d q = pivot + Eigen::Vector2d(std::cos(phi) * r0.x() - std::sin(phi) * r0.y(),
+                                                        std::sin(phi) * r0.x() + std::cos(phi) * r0.y());
+      Add(Pose2(q.x(), q.y(), WrapAngle(theta0 + phi)));
+    }
+    length_ += kPi * radius;
+    turn_ += kPi;
+  }
+
   const Pose2& pose() const { return pose_; }
   double length() const { return length_; }
   double transit() const { return transit_; }
@@ -258,15 +279,49 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
     return at;
   };
   auto clean_cell = [&](size_t c, int mode) {
-    drive.SetOwner(kTransitStretch);
-    go(lane_ends(cells[c], mode, 0).first);
-    drive.SetOwner(int(c));
+    // The lanes across the cell, each driven from the end nearer where the last one ended.
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> seq;
     for (size_t idx = 0; idx < cells[c].lanes.size(); ++idx) {
-      auto [a, b] = lane_ends(cells[c], mode, idx);
-      if (idx > 0 && (b - drive.pose().position()).norm() < (a - drive.pose().position()).norm()) std::swap(a, b);
-      if (!go(a)) break;
+      auto ab = lane_ends(cells[c], mode, idx);
+      if (idx > 0 && (ab.second - seq.back().second).norm() < (ab.first - seq.back().second).norm())
+        std::swap(ab.first, ab.second);
+      seq.push_back(ab);
+    }
+    // With half-circle switches: where the next lane starts right beside this one's end, both
+    // are cut short by half a lane distance and joined by a half circle that fits the floor.
+    std::vector<std::optional<Eigen::Vector2d>> pivot(seq.size());
+    const double d = o.cells.lane_distance, tol = 0.5 * g.resolution;
+    if (o.lane_switch == "half_circle") {
+      for (size_t i = 0; i + 1 < seq.size(); ++i) {
+        const auto& [a, b] = seq[i];
+        const Eigen::Vector2d a2 = seq[i + 1].first;
+        const double len = (b - a).norm(), len2 = (seq[i + 1].second - a2).norm();
+        if (len < 0.5 * d + tol || len2 < 0.5 * d + tol) continue;
+        const Eigen::Vector2d u = (b - a) / len, across = a2 - b;
+        if (std::abs(across.norm() - d) > tol || std::abs(across.dot(u)) > tol) continue;
+        const Eigen::Vector2d b2 = b - 0.5 * d * u, start2 = a2 - 0.5 * d * u, p = 0.5 * (b2 + start2);
+        if (i > 0 && pivot[i - 1] && (b2 - seq[i].first).dot(u) < tol) continue;  // shortened at both ends to nothing
+        bool fits = true;
+        for (int k = 0; k <= 16 && fits; ++k) {
+          const double phi = kPi * k / 16;
+          const Eigen::Vector2d q = p - 0.5 * across * std::cos(phi) + 0.5 * d * u * std::sin(phi);
+          fits = ways.Straight(q, q);
+        }
+        if (!fits) continue;
+        seq[i].second = b2;
+        seq[i + 1].first = start2;
+        pivot[i] = p;
+      }
+    }
+    drive.SetOwner(kTransitStretch);
+    go(seq.front().first);
+    drive.SetOwner(int(c));
+    for (size_t i = 0; i < seq.size(); ++i) {
+      const auto& [a, b] = seq[i];
+      if (!(i > 0 && pivot[i - 1]) && !go(a)) break;
       drive.DriveTo(b);
       run.lane_length_m += (b - a).norm();
+      if (pivot[i]) drive.HalfCircle(*pivot[i]);
     }
   };
   std::vector<uint8_t> done(cells.size(), 0);

@@ -59,5 +59,22 @@ TEST(IdealCoverage, ARoomWithACupboardInTheMiddleIsCleanedRoundItWithinTheRepeat
   EXPECT_GT(r.repeat_causes.m2[size_t(RepeatCause::kWithinPart)], 0.0);
 }
 
+TEST(IdealCoverage, HalfCircleSwitchesSweepNothingOfTheLanesAgainButLeaveTheCornersBeyond) {
+  // The paper's switch (turn, a lane distance across, turn) sweeps the two lanes' ends again; a
+  // half circle round a point between them keeps the port's inner end there, so it sweeps only
+  // floor beyond them, and leaves the corners outside the circle.
+  const world::FloorPlan plan = world::MakeRectangleRoom(4.0, 3.0, 2.5, 0.02);
+  IdealCoverageOptions turns, half;
+  half.lane_switch = "half_circle";
+  const IdealCoverageRun a = RunIdealCoverage(plan, {0.4, 0.4, 0.0}, {}, turns);
+  const IdealCoverageRun b = RunIdealCoverage(plan, {0.4, 0.4, 0.0}, {}, half);
+  const double within_a = a.repeat_causes.m2[size_t(RepeatCause::kWithinPart)];
+  const double within_b = b.repeat_causes.m2[size_t(RepeatCause::kWithinPart)];
+  EXPECT_GT(within_a, 0.5);
+  EXPECT_LT(within_b, 0.5 * within_a);
+  EXPECT_LT(b.report.coverage, a.report.coverage);
+  EXPECT_GE(b.report.coverage, 0.97);
+}
+
 }  // namespace
 }  // namespace meander::eval

@@ -16,6 +16,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "meander/core/pose2.hpp"
@@ -44,6 +45,12 @@ struct IdealCoverageOptions {
   // and the corner each is entered at: planner/mode_tour, on shortest ways); larger plans, or 0,
   // take the nearest cell next.
   int tour_cells = 150;
+  // How the robot gets from one lane to the next: "turns", the paper's (§4.1: turn on the spot,
+  // a lane distance across, turn), or "half_circle", a U-turn of half a lane distance's radius
+  // with both lanes cut short by that much (the port's inner end stays put, so nothing of the
+  // two lanes is swept again, but the corners beyond the half circle are left): not the
+  // paper's, to measure what the lane switch costs.
+  std::string lane_switch = "turns";
   double step = 0.02;           // [m] between poses on straight stretches
   double turn_step_deg = 5.0;   // [deg] between poses in turns on the spot
   double speed = 0.1;           // [m/s] forward (the lane speed v0, paper §4.2)
@@ -57,6 +64,8 @@ struct IdealCoverageOptions {
     v("transit_repeat_weight", transit_repeat_weight, 0.0, 100.0,
       "extra cost of a transit metre over floor cleaned once (0: shortest paths)");
     v("tour_cells", tour_cells, 0, 100000, "plans of at most this many cells get their tour planned first (0: nearest cell next)");
+    v("lane_switch", lane_switch, {"turns", "half_circle"},
+      "from lane to lane: the paper's turn, switch, turn, or a half circle (not the paper's)");
     v("step", step, 0.001, 0.1, "pose spacing on straight stretches [m]");
     v("turn_step_deg", turn_step_deg, 0.5, 45.0, "pose spacing in turns on the spot [deg]");
     v("speed", speed, 0.01, 2.0, "forward speed for the time estimate [m/s]");
