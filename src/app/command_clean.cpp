@@ -17,6 +17,7 @@
 #include "meander/io/atomic_file.hpp"
 #include "meander/occupancy/ros_map_writer.hpp"
 #include "dock_argument.hpp"
+#include "fixed_format.hpp"
 #include "part_outputs.hpp"
 #include "plan_argument.hpp"
 
@@ -33,12 +34,6 @@ struct CleanFlags {
   double frame_interval = 60.0;  // [s] simulated time between frames
   bool homing_csv = false;       // write homing.csv (every homing result against the truth)
 };
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 // The robot's whole-map place searches: when, what set them off, what they found.
 nlohmann::json RelocalizationJson(const std::vector<planner::RelocalizationRecord>& records) {

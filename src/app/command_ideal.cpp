@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "common_flags.hpp"
 #include "dock_argument.hpp"
+#include "fixed_format.hpp"
 #include "meander/core/angles.hpp"
 #include "meander/core/progress.hpp"
 #include "meander/eval/coverage_drawing.hpp"
@@ -29,12 +30,6 @@ struct IdealFlags {
   std::string dock;
   double px_per_metre = 0.0;
 };
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "meander/core/angles.hpp"
+#include "fixed_format.hpp"
 #include "meander/core/error.hpp"
 
 namespace meander::app {
@@ -14,12 +15,6 @@ Pose2 ParseDock(const std::string& s) {
   if (std::sscanf(s.c_str(), "%lf,%lf,%lf%c", &x, &y, &th, &tail) != 3)
     throw InputError("command line", "--dock", "'" + s + "' is not x,y,theta (metres, metres, radians)");
   return {x, y, WrapAngle(th)};
-}
-
-std::string Fixed3(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
 }
 
 }  // namespace
@@ -41,7 +36,7 @@ DockChoice ResolveDock(const std::string& flag, const world::FloorPlan& plan, co
   const eval::CleanableFloor f = eval::ComputeCleanableFloor(plan, d.pose, coverage);
   if (!f.dock_reachable && f.cleanable_cells == 0)
     throw InputError(d.source == "plan" ? plan.source : "command line", d.source == "plan" ? "dock" : "--dock",
-                     "the dock (" + Fixed3(d.pose.x) + ", " + Fixed3(d.pose.y) + ") is not a collision-free robot position");
+                     "the dock (" + Fixed(d.pose.x, 3) + ", " + Fixed(d.pose.y, 3) + ") is not a collision-free robot position");
   return d;
 }
 
