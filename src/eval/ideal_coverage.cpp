@@ -229,6 +229,121 @@ class Driver {
   double length_ = 0.0, transit_ = 0.0, turn_ = 0.0;
 };
 
+using LaneSequence = std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>;
+
+// The lanes of a cell in the order and direction they are driven when it is entered at corner
+// `mode` (bit 0: from its last lane, bit 1: against the sweep direction): across the cell, each
+// lane from its end nearer to where the last one ended.
+LaneSequence CellLanes(const planner::BoustrophedonCell& c, int mode) {
+  const bool reverse = mode & 1, flip = mode & 2;
+  const size_t m = c.lanes.size();
+  LaneSequence seq;
+  for (size_t idx = 0; idx < m; ++idx) {
+    const planner::SweepLane& lane = c.lanes[reverse ? m - 1 - idx : idx];
+    std::pair<Eigen::Vector2d, Eigen::Vector2d> ab = flip ? std::pair{lane.b, lane.a} : std::pair{lane.a, lane.b};
+    if (idx > 0 && (ab.second - seq.back().second).norm() < (ab.first - seq.back().second).norm())
+      std::swap(ab.first, ab.second);
+    seq.push_back(ab);
+  }
+  return seq;
+}
+
+// Half-circle switches (IdealCoverageOptions::lane_switch): where the next lane starts right
+// beside this one's end, both are cut short by half a lane distance and joined by a half circle
+// round the point between them, if it fits the floor. The pivots, per lane (after it).
+std::vector<std::optional<Eigen::Vector2d>> HalfCircles(LaneSequence& seq, double d, double tol, const WayFinder& ways) {
+  std::vector<std::optional<Eigen::Vector2d>> pivot(seq.size());
+  for (size_t i = 0; i + 1 < seq.size(); ++i) {
+    const auto& [a, b] = seq[i];
+    const Eigen::Vector2d a2 = seq[i + 1].first;
+    const double len = (b - a).norm(), len2 = (seq[i + 1].second - a2).norm();
+    if (len < 0.5 * d + tol || len2 < 0.5 * d + tol) continue;
+    const Eigen::Vector2d u = (b - a) / len, across = a2 - b;
+    if (std::abs(across.norm() - d) > tol || std::abs(across.dot(u)) > tol) continue;
+    const Eigen::Vector2d b2 = b - 0.5 * d * u, start2 = a2 - 0.5 * d * u, p = 0.5 * (b2 + start2);
+    if (i > 0 && pivot[i - 1] && (b2 - seq[i].first).dot(u) < tol) continue;  // cut at both ends to nothing
+    bool fits = true;
+    for (int k = 0; k <= 16 && fits; ++k) {
+      const double phi = kPi * k / 16;
+      const Eigen::Vector2d q = p - 0.5 * across * std::cos(phi) + 0.5 * d * u * std::sin(phi);
+      fits = ways.Straight(q, q);
+    }
+    if (!fits) continue;
+    seq[i].second = b2;
+    seq[i + 1].first = start2;
+    pivot[i] = p;
+  }
+  return pivot;
+}
+
+struct CellTour {
+  std::vector<std::pair<size_t, int>> steps;  // (cell, entry corner)
+  double length_m = 0.0, greedy_length_m = 0.0;
+};
+
+// The tour over the cells with lanes (planner/mode_tour) on shortest ways, dock to dock, before
+// anything is cleaned. Cells the dock has no way to are left out. progress(0..1) per search.
+CellTour PlanCellTour(WayFinder& ways, const std::vector<planner::BoustrophedonCell>& cells,
+                      const Eigen::Vector2d& dock, const std::function<void(double)>& progress) {
+  std::vector<size_t> items;
+  for (size_t c = 0; c < cells.size(); ++c)
+    if (!cells[c].lanes.empty()) items.push_back(c);
+  const size_t n = items.size(), states = 4 * n;
+  std::vector<size_t> entry_cell(states), exit_cell(states);
+  for (size_t i = 0; i < n; ++i) {
+    for (int m = 0; m < 4; ++m) {
+      const LaneSequence seq = CellLanes(cells[items[i]], m);
+      entry_cell[i * 4 + size_t(m)] = ways.CellAt(seq.front().first);
+      exit_cell[i * 4 + size_t(m)] = ways.CellAt(seq.back().second);
+    }
+  }
+  // dist[e][x]: from exit state e (then the dock, row `states`) to entry state x; home[e] from
+  // exit state e to the dock (ways are symmetric: the search from the dock gives both).
+  std::vector<std::vector<double>> dist(states + 1, std::vector<double>(states, kInf));
+  std::vector<double> home(states, kInf);
+  auto fill = [&](size_t row, size_t from) {
+    if (from == kNone) return;
+    ways.Search(from);
+    for (size_t x = 0; x < states; ++x)
+      if (entry_cell[x] != kNone) dist[row][x] = ways.Dist(entry_cell[x]);
+    if (row == states)
+      for (size_t x = 0; x < states; ++x)
+        if (exit_cell[x] != kNone) home[x] = ways.Dist(exit_cell[x]);
+  };
+  fill(states, ways.CellAt(dock));
+  for (size_t e = 0; e < states; ++e) {
+    // Exits of one cell often share a corner: search each corner once.
+    size_t same = e;
+    for (size_t f = e - e % 4; f < e; ++f)
+      if (exit_cell[f] == exit_cell[e]) same = f;
+    if (same != e) dist[e] = dist[same];
+    else fill(e, exit_cell[e]);
+    if (progress) progress(double(e + 1) / double(states));
+  }
+  std::vector<size_t> reach;
+  for (size_t i = 0; i < n; ++i) {
+    bool any = false;
+    for (int m = 0; m < 4; ++m) any = any || dist[states][i * 4 + size_t(m)] < kInf;
+    if (any) reach.push_back(i);
+  }
+  constexpr double kUnreachable = 1e9;  // [m] between cells no way joins: keeps the sums finite
+  auto finite = [](double v) { return v < kInf ? v : kUnreachable; };
+  planner::ModeTourProblem problem;
+  problem.items = int(reach.size());
+  problem.modes = 4;
+  problem.start_cost = [&](int i, int m) { return finite(dist[states][reach[size_t(i)] * 4 + size_t(m)]); };
+  problem.cost = [&](int i, int mi, int j, int mj) {
+    return finite(dist[reach[size_t(i)] * 4 + size_t(mi)][reach[size_t(j)] * 4 + size_t(mj)]);
+  };
+  problem.end_cost = [&](int i, int m) { return finite(home[reach[size_t(i)] * 4 + size_t(m)]); };
+  const planner::ModeTour tour = planner::SolveModeTour(problem);
+  CellTour out;
+  out.length_m = tour.cost;
+  out.greedy_length_m = tour.greedy_cost;
+  for (const planner::ModeTourStep& st : tour.steps) out.steps.push_back({items[reach[size_t(st.item)]], st.mode});
+  return out;
+}
+
 IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const CoverageOptions& coverage,
                          const IdealCoverageOptions& o, double direction, const std::function<void(double)>& progress) {
   IdealCoverageRun run;
@@ -258,61 +373,10 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
     drive.DriveTo(to);
     return true;
   };
-
-  // A cell is entered at one of its four corners: from its first or last lane, along or against
-  // the sweep direction; the lanes then alternate.
-  auto lane_ends = [&](const planner::BoustrophedonCell& c, int entry, size_t idx) {
-    const bool reverse = entry & 1, flip = entry & 2;
-    const size_t m = c.lanes.size();
-    const planner::SweepLane& lane = c.lanes[reverse ? m - 1 - idx : idx];
-    const bool forward = ((idx % 2) == 0) != flip;
-    return forward ? std::pair{lane.a, lane.b} : std::pair{lane.b, lane.a};
-  };
-  // Where a cell is left when entered in a mode: lane by lane across it, each from its end
-  // nearer to where the last one ended.
-  auto exit_of = [&](size_t c, int mode) {
-    Eigen::Vector2d at = lane_ends(cells[c], mode, 0).second;
-    for (size_t idx = 1; idx < cells[c].lanes.size(); ++idx) {
-      const auto [a, b] = lane_ends(cells[c], mode, idx);
-      at = (b - at).norm() < (a - at).norm() ? a : b;
-    }
-    return at;
-  };
   auto clean_cell = [&](size_t c, int mode) {
-    // The lanes across the cell, each driven from the end nearer where the last one ended.
-    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> seq;
-    for (size_t idx = 0; idx < cells[c].lanes.size(); ++idx) {
-      auto ab = lane_ends(cells[c], mode, idx);
-      if (idx > 0 && (ab.second - seq.back().second).norm() < (ab.first - seq.back().second).norm())
-        std::swap(ab.first, ab.second);
-      seq.push_back(ab);
-    }
-    // With half-circle switches: where the next lane starts right beside this one's end, both
-    // are cut short by half a lane distance and joined by a half circle that fits the floor.
+    LaneSequence seq = CellLanes(cells[c], mode);
     std::vector<std::optional<Eigen::Vector2d>> pivot(seq.size());
-    const double d = o.cells.lane_distance, tol = 0.5 * g.resolution;
-    if (o.lane_switch == "half_circle") {
-      for (size_t i = 0; i + 1 < seq.size(); ++i) {
-        const auto& [a, b] = seq[i];
-        const Eigen::Vector2d a2 = seq[i + 1].first;
-        const double len = (b - a).norm(), len2 = (seq[i + 1].second - a2).norm();
-        if (len < 0.5 * d + tol || len2 < 0.5 * d + tol) continue;
-        const Eigen::Vector2d u = (b - a) / len, across = a2 - b;
-        if (std::abs(across.norm() - d) > tol || std::abs(across.dot(u)) > tol) continue;
-        const Eigen::Vector2d b2 = b - 0.5 * d * u, start2 = a2 - 0.5 * d * u, p = 0.5 * (b2 + start2);
-        if (i > 0 && pivot[i - 1] && (b2 - seq[i].first).dot(u) < tol) continue;  // shortened at both ends to nothing
-        bool fits = true;
-        for (int k = 0; k <= 16 && fits; ++k) {
-          const double phi = kPi * k / 16;
-          const Eigen::Vector2d q = p - 0.5 * across * std::cos(phi) + 0.5 * d * u * std::sin(phi);
-          fits = ways.Straight(q, q);
-        }
-        if (!fits) continue;
-        seq[i].second = b2;
-        seq[i + 1].first = start2;
-        pivot[i] = p;
-      }
-    }
+    if (o.lane_switch == "half_circle") pivot = HalfCircles(seq, o.cells.lane_distance, 0.5 * g.resolution, ways);
     drive.SetOwner(kTransitStretch);
     go(seq.front().first);
     drive.SetOwner(int(c));
@@ -324,85 +388,26 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
       if (pivot[i]) drive.HalfCircle(*pivot[i]);
     }
   };
-  std::vector<uint8_t> done(cells.size(), 0);
-  size_t remaining = 0;
-  for (size_t c = 0; c < cells.size(); ++c) {
-    done[c] = cells[c].lanes.empty();
-    remaining += !done[c];
-  }
-  const size_t total = remaining;
-  auto report = [&] {
-    if (progress) progress(double(total - remaining) / double(std::max<size_t>(1, total)));
-  };
+
+  size_t total = 0;
+  for (const auto& c : cells) total += !c.lanes.empty();
+  size_t done_count = 0;
   if (o.tour_cells > 0 && total <= size_t(o.tour_cells)) {
-    // The whole tour planned first (shortest ways, before anything is cleaned), then driven.
-    std::vector<size_t> items;
-    for (size_t c = 0; c < cells.size(); ++c)
-      if (!done[c]) items.push_back(c);
-    const size_t n = items.size();
-    std::vector<size_t> entry_cell(n * 4), exit_cell(n * 4);
-    for (size_t i = 0; i < n; ++i) {
-      for (int m = 0; m < 4; ++m) {
-        entry_cell[i * 4 + size_t(m)] = ways.CellAt(lane_ends(cells[items[i]], m, 0).first);
-        exit_cell[i * 4 + size_t(m)] = ways.CellAt(exit_of(items[i], m));
-      }
-    }
-    // dist[e][x]: from exit state e (n * 4 of them, then the dock) to entry state x.
-    std::vector<std::vector<double>> dist(n * 4 + 1, std::vector<double>(n * 4, kInf));
-    auto fill = [&](size_t row, size_t from) {
-      if (from == kNone) return;
-      ways.Search(from);
-      for (size_t x = 0; x < n * 4; ++x)
-        if (entry_cell[x] != kNone) dist[row][x] = ways.Dist(entry_cell[x]);
-    };
-    fill(n * 4, ways.CellAt(dock.position()));
-    std::vector<double> home(n * 4, kInf);  // ways are symmetric: exit to dock = dock to exit
-    {
-      const size_t d = ways.CellAt(dock.position());
-      if (d != kNone) {
-        ways.Search(d);
-        for (size_t x = 0; x < n * 4; ++x)
-          if (exit_cell[x] != kNone) home[x] = ways.Dist(exit_cell[x]);
-      }
-    }
-    for (size_t e = 0; e < n * 4; ++e) {
-      // Exits of one cell often share a corner: search each corner once.
-      size_t same = e;
-      for (size_t f = e - e % 4; f < e; ++f)
-        if (exit_cell[f] == exit_cell[e]) same = f;
-      if (same != e) dist[e] = dist[same];
-      else fill(e, exit_cell[e]);
-      if (progress) progress(0.5 * double(e + 1) / double(n * 4));
-    }
-    // Cells the dock has no way to are left out (they count as unreached).
-    std::vector<size_t> reach;
-    for (size_t i = 0; i < n; ++i) {
-      bool any = false;
-      for (int m = 0; m < 4; ++m) any = any || dist[n * 4][i * 4 + size_t(m)] < kInf;
-      if (any) reach.push_back(i);
-    }
-    constexpr double kUnreachable = 1e9;  // [m] keeps the sums finite
-    auto finite = [](double v) { return v < kInf ? v : kUnreachable; };
-    planner::ModeTourProblem problem;
-    problem.items = int(reach.size());
-    problem.modes = 4;
-    problem.start_cost = [&](int i, int m) { return finite(dist[n * 4][reach[size_t(i)] * 4 + size_t(m)]); };
-    problem.cost = [&](int i, int mi, int j, int mj) {
-      return finite(dist[reach[size_t(i)] * 4 + size_t(mi)][reach[size_t(j)] * 4 + size_t(mj)]);
-    };
-    problem.end_cost = [&](int i, int m) { return finite(home[reach[size_t(i)] * 4 + size_t(m)]); };
-    const planner::ModeTour tour = planner::SolveModeTour(problem);
-    run.tour_length_m = tour.cost;
-    run.greedy_tour_length_m = tour.greedy_cost;
-    for (const planner::ModeTourStep& st : tour.steps) {
-      clean_cell(items[reach[size_t(st.item)]], st.mode);
-      done[items[reach[size_t(st.item)]]] = 1;
-      --remaining;
-      if (progress) progress(0.5 + 0.5 * double(total - remaining) / double(std::max<size_t>(1, total)));
+    const CellTour tour = PlanCellTour(ways, cells, dock.position(), [&](double share) {
+      if (progress) progress(0.5 * share);
+    });
+    run.tour_length_m = tour.length_m;
+    run.greedy_tour_length_m = tour.greedy_length_m;
+    for (const auto& [c, mode] : tour.steps) {
+      clean_cell(c, mode);
+      ++done_count;
+      if (progress) progress(0.5 + 0.5 * double(done_count) / double(total));
     }
   } else {
     // Nearest first: from where the last cell ended, the cell whose corner is cheapest to reach.
-    while (remaining > 0) {
+    std::vector<uint8_t> done(cells.size(), 0);
+    for (size_t c = 0; c < cells.size(); ++c) done[c] = cells[c].lanes.empty();
+    while (done_count < total) {
       const size_t from = ways.CellAt(drive.pose().position());
       if (from == kNone) break;
       ways.Update(*run.cleaned);
@@ -413,7 +418,7 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
       for (size_t c = 0; c < cells.size(); ++c) {
         if (done[c]) continue;
         for (int e = 0; e < 4; ++e) {
-          const size_t at = ways.CellAt(lane_ends(cells[c], e, 0).first);
+          const size_t at = ways.CellAt(CellLanes(cells[c], e).front().first);
           const double d = at == kNone ? kInf : ways.Dist(at);
           if (d < best) best = d, best_cell = c, best_entry = e;
         }
@@ -421,11 +426,11 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
       if (best_cell == kNone) break;
       clean_cell(best_cell, best_entry);
       done[best_cell] = 1;
-      --remaining;
-      report();
+      ++done_count;
+      if (progress) progress(double(done_count) / double(total));
     }
   }
-  run.cells_unreached = int(remaining);
+  run.cells_unreached = int(total - done_count);
   drive.SetOwner(kTransitStretch);
   go(dock.position());
   drive.TurnTo(dock.theta);
