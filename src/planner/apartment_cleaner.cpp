@@ -1116,80 +1116,85 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
     }
     if (!chosen) break;
 
-    const PartCandidate cand = chosen->candidate;
-    SetTransit(TransitPurpose::kToPart);
-    const size_t contacts_before = contacts_.size();
-    bool arrived = Follow(plan.path, cand.start.theta, on_cycle);
-    for (int replan = 0; !arrived && replan < config_.cleaner.max_replans && !OutOfTime(); ++replan) {
-      if (bumped_) BackOff(on_cycle);
-      // The re-plan goes around what this transit bumped into (marked at the estimate of a few
-      // seconds ago, so well placed); older contacts stay out of transit planning.
-      const occupancy::OccupancyGrid2D g2 = WithContacts(BeliefGrid(), contacts_before);
-      const FootprintChecker c2(g2, config_.robot.radius());
-      const TransitResult p2 = plan_to(c2, filter_.Estimate().position(), cand.start.position());
-      if (!p2.ok()) break;
-      arrived = Follow(p2.path, cand.start.theta, on_cycle);
-    }
-    if (!arrived) {
-      Drop(cand.start, 1);
-      if (bumped_) bumped_transits_.push_back(filter_.Estimate().position());
-      continue;
-    }
-    meander::PartSpec spec;
-    spec.part_id = next_id++;
-    spec.lane_angle = cand.start.theta;
-    spec.next_side = cand.side > 0 ? meander::Side::kLeft : meander::Side::kRight;
-    spec.guide = meander::FirstLaneGuide::kMapNodes;
-    if (cand.border == BorderKind::kAlongWall && config_.cleaner.wall_lanes) {
-      // Along a wall: the range sensors keep the first lane straight (§3.4), as on part 0.
-      spec.guide = meander::FirstLaneGuide::kWall;
-      spec.wall_side = cand.side > 0 ? meander::Side::kRight : meander::Side::kLeft;
-    }
-    if (cand.border_lane_id) spec.border_lane = topomap::LaneKey{cand.parent_part, *cand.border_lane_id};
-    spec.nearby_landmark_radius = config_.cleaner.transit_landmark_radius;  // used only without a border lane
-    spec.cross_landmark_radius = config_.cleaner.part_cross_landmark_radius;
-    if (config_.cleaner.landmark_sight_lines) {
-      spec.nearby_landmark_radius = config_.cleaner.sight_landmark_radius;
-      if (spec.cross_landmark_radius > 0.0) spec.cross_landmark_radius = config_.cleaner.sight_landmark_radius;
-      spec.landmark_in_sight = [this](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
-        return LandmarkInSight(from, to);
-      };
-    }
-    spec.cross_landmark_sectors = config_.cleaner.transit_landmark_sectors;
-    // The part the planner chose, not a different one: its lanes are never longer than the first
-    // lane along the border (§10.1), and it has at most a couple of lanes more than predicted, so
-    // that it does not run on over floor already cleaned (the part itself knows no cleaned map).
-    spec.max_lane_length = cand.first_lane_length + config_.part.node_distance;
-    spec.cleaned_share = [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double w) {
-      return cleaned_->CleanedShare(a, b, w);
-    };
-    {
-      // Where the first lane reaches floor not yet cleaned (the part's own check begins there).
-      const Eigen::Vector2d dir(std::cos(cand.start.theta), std::sin(cand.start.theta));
-      double skip = 0.0;
-      const double step = 0.05;
-      while (skip < cand.first_lane_length &&
-             cleaned_->CleanedShare(cand.start.position() + (skip + 0.05) * dir,
-                                    cand.start.position() + (skip + 0.05 + config_.part.cleaned_lookahead) * dir,
-                                    config_.part.cleaned_strip) >= config_.part.cleaned_stop_share)
-        skip += step;
-      spec.first_lane_cleaned_skip = skip;
-    }
-    spec.flip_side_when_blocked = true;
-    spec.partial_last_lane = true;
-    spec.wall_clearance = config_.cleaner.wall_clearance;
-    const int max_lanes = int(cand.predicted_lanes.size()) + config_.cleaner.extra_lanes;
-    PartRecord rec;
-    rec.parent = cand.parent_part;
-    rec.border = ToString(cand.border);
-    rec.predicted_gain_m2 = cand.gain_m2;
-    rec.gain_trust = trust.For(cand.border);
-    if (!RunPart(spec, on_cycle, rec, max_lanes)) Drop(cand.start, config_.cleaner.max_drops);
-    outcomes_.push_back({cand.border, cand.gain_m2, parts_.back().belief_gain_m2});
-    stuck_ = 0;
-    // The strips this part left along walls and furniture, while the estimate is fresh.
-    if (config_.cleaner.local_sweeps > 0) SweepUp(plan_to, on_cycle, true);
+    GoAndRunPart(chosen->candidate, plan, plan_to, trust.For(chosen->candidate.border), on_cycle);
   }
+}
+
+bool ApartmentCleaner::GoAndRunPart(const PartCandidate& cand, const TransitResult& plan, const PlanTo& plan_to,
+                                    double gain_trust, const std::function<void(const CleanerStatus&)>& on_cycle) {
+  SetTransit(TransitPurpose::kToPart);
+  const size_t contacts_before = contacts_.size();
+  bool arrived = Follow(plan.path, cand.start.theta, on_cycle);
+  for (int replan = 0; !arrived && replan < config_.cleaner.max_replans && !OutOfTime(); ++replan) {
+    if (bumped_) BackOff(on_cycle);
+    // The re-plan goes around what this transit bumped into (marked at the estimate of a few
+    // seconds ago, so well placed); older contacts stay out of transit planning.
+    const occupancy::OccupancyGrid2D g2 = WithContacts(BeliefGrid(), contacts_before);
+    const FootprintChecker c2(g2, config_.robot.radius());
+    const TransitResult p2 = plan_to(c2, filter_.Estimate().position(), cand.start.position());
+    if (!p2.ok()) break;
+    arrived = Follow(p2.path, cand.start.theta, on_cycle);
+  }
+  if (!arrived) {
+    Drop(cand.start, 1);
+    if (bumped_) bumped_transits_.push_back(filter_.Estimate().position());
+    return false;
+  }
+  meander::PartSpec spec;
+  spec.part_id = next_part_id_++;
+  spec.lane_angle = cand.start.theta;
+  spec.next_side = cand.side > 0 ? meander::Side::kLeft : meander::Side::kRight;
+  spec.guide = meander::FirstLaneGuide::kMapNodes;
+  if (cand.border == BorderKind::kAlongWall && config_.cleaner.wall_lanes) {
+    // Along a wall: the range sensors keep the first lane straight (§3.4), as on part 0.
+    spec.guide = meander::FirstLaneGuide::kWall;
+    spec.wall_side = cand.side > 0 ? meander::Side::kRight : meander::Side::kLeft;
+  }
+  if (cand.border_lane_id) spec.border_lane = topomap::LaneKey{cand.parent_part, *cand.border_lane_id};
+  spec.nearby_landmark_radius = config_.cleaner.transit_landmark_radius;  // used only without a border lane
+  spec.cross_landmark_radius = config_.cleaner.part_cross_landmark_radius;
+  if (config_.cleaner.landmark_sight_lines) {
+    spec.nearby_landmark_radius = config_.cleaner.sight_landmark_radius;
+    if (spec.cross_landmark_radius > 0.0) spec.cross_landmark_radius = config_.cleaner.sight_landmark_radius;
+    spec.landmark_in_sight = [this](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+      return LandmarkInSight(from, to);
+    };
+  }
+  spec.cross_landmark_sectors = config_.cleaner.transit_landmark_sectors;
+  // The part the planner chose, not a different one: its lanes are never longer than the first
+  // lane along the border (§10.1), and it has at most a couple of lanes more than predicted, so
+  // that it does not run on over floor already cleaned (the part itself knows no cleaned map).
+  spec.max_lane_length = cand.first_lane_length + config_.part.node_distance;
+  spec.cleaned_share = [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double w) {
+    return cleaned_->CleanedShare(a, b, w);
+  };
+  {
+    // Where the first lane reaches floor not yet cleaned (the part's own check begins there).
+    const Eigen::Vector2d dir(std::cos(cand.start.theta), std::sin(cand.start.theta));
+    double skip = 0.0;
+    const double step = 0.05;
+    while (skip < cand.first_lane_length &&
+           cleaned_->CleanedShare(cand.start.position() + (skip + 0.05) * dir,
+                                  cand.start.position() + (skip + 0.05 + config_.part.cleaned_lookahead) * dir,
+                                  config_.part.cleaned_strip) >= config_.part.cleaned_stop_share)
+      skip += step;
+    spec.first_lane_cleaned_skip = skip;
+  }
+  spec.flip_side_when_blocked = true;
+  spec.partial_last_lane = true;
+  spec.wall_clearance = config_.cleaner.wall_clearance;
+  const int max_lanes = int(cand.predicted_lanes.size()) + config_.cleaner.extra_lanes;
+  PartRecord rec;
+  rec.parent = cand.parent_part;
+  rec.border = ToString(cand.border);
+  rec.predicted_gain_m2 = cand.gain_m2;
+  rec.gain_trust = gain_trust;
+  if (!RunPart(spec, on_cycle, rec, max_lanes)) Drop(cand.start, config_.cleaner.max_drops);
+  outcomes_.push_back({cand.border, cand.gain_m2, parts_.back().belief_gain_m2});
+  stuck_ = 0;
+  // The strips this part left along walls and furniture, while the estimate is fresh.
+  if (config_.cleaner.local_sweeps > 0) SweepUp(plan_to, on_cycle, true);
+  return true;
 }
 
 std::string ApartmentCleaner::DriveToDock(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {

@@ -736,6 +736,10 @@ class ApartmentCleaner {
   // obstacle is no part's gain in this round (0: all counts).
   void CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit, const PlanTo& plan_to,
                   const std::function<void(const CleanerStatus&)>& on_cycle, double min_gain, double defer_band);
+  // Drives the planned transit to a chosen candidate's start (re-planned round what it bumps
+  // into) and runs the part there; false when the start was not reached (it is dropped).
+  bool GoAndRunPart(const PartCandidate& cand, const TransitResult& plan, const PlanTo& plan_to, double gain_trust,
+                    const std::function<void(const CleanerStatus&)>& on_cycle);
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const PlanTo& plan_to,
