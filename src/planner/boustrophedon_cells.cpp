@@ -224,4 +224,18 @@ std::vector<BoustrophedonCell> DecomposeBoustrophedon(const occupancy::GridGeome
   return cells;
 }
 
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> DrivenLanes(const BoustrophedonCell& c, int corner) {
+  const bool reverse = corner & 1, flip = corner & 2;
+  const size_t m = c.lanes.size();
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> seq;
+  for (size_t idx = 0; idx < m; ++idx) {
+    const SweepLane& lane = c.lanes[reverse ? m - 1 - idx : idx];
+    std::pair<Eigen::Vector2d, Eigen::Vector2d> ab = flip ? std::pair{lane.b, lane.a} : std::pair{lane.a, lane.b};
+    if (idx > 0 && (ab.second - seq.back().second).norm() < (ab.first - seq.back().second).norm())
+      std::swap(ab.first, ab.second);
+    seq.push_back(ab);
+  }
+  return seq;
+}
+
 }  // namespace meander::planner

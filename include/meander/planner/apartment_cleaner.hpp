@@ -316,6 +316,17 @@ struct ApartmentCleanerOptions {
   // coverage 0.2-1.7 points lower; min-warping, 3 of 15 runs docked, the pass lost in its own map
   // (it needs loop closure). Off.
   bool edge_pass_first = false;
+  // With edge_pass_first: right after the pass, the floor still to clean inside the walls the
+  // pass drew (known free or unseen, not seen occupied) is split into boustrophedon cells
+  // (planner/boustrophedon_cells, lanes along the dock's wall), toured in the order of
+  // planner/mode_tour on straight-line distances, each cell one part entered at its corner; the
+  // usual candidates then take what is left. The layout of `meander ideal`, on the robot's own
+  // map. Off.
+  bool cell_tour = false;
+  double cell_edge_strip = 0.1;  // [m] with cell_tour: a strip this wide beside a cell's lanes gets a lane
+  // [m] with cell_tour: a cell's lanes look this far ahead for cleaned floor (the pass's band),
+  // not part.cleaned_lookahead's 0.3: they run up to the band instead of stopping short of it.
+  double cell_cleaned_lookahead = 0.1;
   // On the edge pass (and the island passes), a straight wall beside the body, while the estimate
   // heads within edge_axes_tolerance of the dock wall's direction or a right angle to it, corrects
   // the estimate as a line in exactly that direction (planner/axis_wall_tracker.hpp, §3.4's wall
@@ -533,6 +544,9 @@ struct ApartmentCleanerOptions {
     v("edge_k_odo", edge_k_odo, -1.0, 1.0, "k_odo of the prediction on the edge passes (-1: the filter's)");
     v("edge_loop_closure", edge_loop_closure, "close the edge pass's loop by its views of the start stretch and redraw the pass at the corrected poses (off)");
     v("edge_pass_first", edge_pass_first, "the edge pass right after part 0, before the other parts (off: after them)");
+    v("cell_tour", cell_tour, "with edge_pass_first: then the belief's uncleaned floor as boustrophedon cells, one part each, in a planned order (off)");
+    v("cell_edge_strip", cell_edge_strip, 0.0, 2.0, "with cell_tour: a strip this wide beside a cell's lanes gets a lane [m] (0.1)");
+    v("cell_cleaned_lookahead", cell_cleaned_lookahead, 0.0, 5.0, "with cell_tour: how far a cell's lanes look ahead for cleaned floor [m] (0.1; 0: part.cleaned_lookahead)");
     v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
@@ -736,10 +750,14 @@ class ApartmentCleaner {
   // obstacle is no part's gain in this round (0: all counts).
   void CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit, const PlanTo& plan_to,
                   const std::function<void(const CleanerStatus&)>& on_cycle, double min_gain, double defer_band);
+  // cleaner.cell_tour: the uncleaned floor inside the belief's walls as boustrophedon cells, one
+  // part each, in a planned order.
+  void CleanCells(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
   // Drives the planned transit to a chosen candidate's start (re-planned round what it bumps
   // into) and runs the part there; false when the start was not reached (it is dropped).
+  // cleaned_lookahead > 0: the part's PartSpec::cleaned_lookahead.
   bool GoAndRunPart(const PartCandidate& cand, const TransitResult& plan, const PlanTo& plan_to, double gain_trust,
-                    const std::function<void(const CleanerStatus&)>& on_cycle);
+                    const std::function<void(const CleanerStatus&)>& on_cycle, double cleaned_lookahead = 0.0);
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const PlanTo& plan_to,

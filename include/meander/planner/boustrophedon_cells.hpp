@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "meander/occupancy/grid_2d.hpp"
@@ -52,5 +53,10 @@ struct BoustrophedonCell {
 std::vector<BoustrophedonCell> DecomposeBoustrophedon(const occupancy::GridGeometry& geometry,
                                                       const std::vector<uint8_t>& free, double direction,
                                                       const BoustrophedonOptions& options = {});
+
+// The lanes of a cell in the order and direction they are driven when it is entered at corner
+// `corner` (0-3; bit 0: from its last lane, bit 1: against the sweep direction): across the cell,
+// each lane from its end nearer to where the last one ended.
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> DrivenLanes(const BoustrophedonCell& cell, int corner);
 
 }  // namespace meander::planner
