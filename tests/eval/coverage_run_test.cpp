@@ -384,6 +384,30 @@ TEST(RunCleaning, TheEdgePassFirstLeavesFewerPartsThatRepeatLess) {
   EXPECT_TRUE(first.returned_home);
 }
 
+// cleaner.cell_tour: after the edge pass, the rest of the floor as boustrophedon cells in a
+// planned order, one part each. In two empty rooms joined by a door (part 0 cleans the left one,
+// the pass goes round both) it repeats less than the usual candidates after the same pass, and
+// covers as much (measured: 43 against 61 %, 7 parts against 11).
+TEST(RunCleaning, TheCellTourAfterTheEdgePassRepeatsLessInEmptyRooms) {
+  {
+    const world::FloorPlan plan = TwoRooms();
+    auto run = [&plan](bool cells) {
+      CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+      c.cleaner.cleaner.edge_pass_first = true;
+      c.cleaner.cleaner.cell_tour = cells;
+      c.cleaner.cleaner.max_explorations = 0;
+      return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+    };
+    const CleaningRunResult cells = run(true), usual = run(false);
+    std::printf("cell tour: coverage %.3f repeated %.3f parts %zu; usual candidates: %.3f %.3f %zu\n",
+                cells.truth.coverage, cells.truth.repeated, cells.parts.size(), usual.truth.coverage,
+                usual.truth.repeated, usual.parts.size());
+    EXPECT_LT(cells.truth.repeated, usual.truth.repeated);
+    EXPECT_GT(cells.truth.coverage, usual.truth.coverage - 0.01);
+    EXPECT_TRUE(cells.returned_home);
+  }
+}
+
 // The edge pass's loop closure (edge_loop_closure) in a run: with exact odometry the pass comes
 // back to the very views it started with, the match moves the estimate by no more than its own
 // precision, and the pass drawn again at the corrected poses leaves the robot's maps as they were
