@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "meander/core/angles.hpp"
@@ -185,7 +184,12 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
   } else {
     // Nearest first: from where the last cell ended, the cell whose corner is cheapest to reach.
     std::vector<uint8_t> done(cells.size(), 0);
-    for (size_t c = 0; c < cells.size(); ++c) done[c] = cells[c].lanes.empty();
+    std::vector<size_t> entry_cell(cells.size() * 4, kNone);  // per cell and corner, fixed by the mask
+    for (size_t c = 0; c < cells.size(); ++c) {
+      done[c] = cells[c].lanes.empty();
+      if (done[c]) continue;
+      for (int e = 0; e < 4; ++e) entry_cell[c * 4 + size_t(e)] = ways.CellAt(planner::DrivenLanes(cells[c], e).front().first);
+    }
     while (done_count < total) {
       const size_t from = ways.CellAt(drive.pose().position());
       if (from == kNone) break;
@@ -197,7 +201,7 @@ IdealCoverageRun RunOnce(const world::FloorPlan& plan, const Pose2& dock, const 
       for (size_t c = 0; c < cells.size(); ++c) {
         if (done[c]) continue;
         for (int e = 0; e < 4; ++e) {
-          const size_t at = ways.CellAt(planner::DrivenLanes(cells[c], e).front().first);
+          const size_t at = entry_cell[c * 4 + size_t(e)];
           const double d = at == kNone ? kInf : ways.Dist(at);
           if (d < best) best = d, best_cell = c, best_entry = e;
         }

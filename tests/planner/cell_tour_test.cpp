@@ -7,15 +7,27 @@
 namespace meander::planner {
 namespace {
 
+// A free w x h cell grid of 0.02 m cells.
+struct Corridor {
+  occupancy::GridGeometry g;
+  std::vector<uint8_t> free;
+};
+Corridor FreeGrid(int w, int h) {
+  Corridor c;
+  c.g.resolution = 0.02;
+  c.g.width = w;
+  c.g.height = h;
+  c.free.assign(c.g.size(), 1);
+  return c;
+}
+
 // A 6 m x 1 m corridor split by three walls with 0.4 m gaps into four rooms in a row: the tour
 // from the left end to the left end visits the rooms out and back in order of the way, not of
 // their numbering.
 TEST(CellTour, RoomsInARowAreVisitedAlongTheWay) {
-  occupancy::GridGeometry g;
-  g.resolution = 0.02;
-  g.width = 300;
-  g.height = 50;
-  std::vector<uint8_t> free(g.size(), 1);
+  Corridor c = FreeGrid(300, 50);
+  const occupancy::GridGeometry& g = c.g;
+  std::vector<uint8_t>& free = c.free;
   for (int x : {75, 150, 225})
     for (int r = 0; r < g.height; ++r)
       if (r < 15 || r >= 35) free[g.Index(x, r)] = 0;
@@ -44,11 +56,9 @@ TEST(CellTour, RoomsInARowAreVisitedAlongTheWay) {
 }
 
 TEST(CellTour, ACellNoWayLeadsToIsLeftOut) {
-  occupancy::GridGeometry g;
-  g.resolution = 0.02;
-  g.width = 200;
-  g.height = 50;
-  std::vector<uint8_t> free(g.size(), 1);
+  Corridor c = FreeGrid(200, 50);
+  const occupancy::GridGeometry& g = c.g;
+  std::vector<uint8_t>& free = c.free;
   for (int r = 0; r < g.height; ++r) free[g.Index(100, r)] = 0;  // a closed wall
   GridWays ways(g, free, 0.3, 0.0);
   std::vector<BoustrophedonCell> cells(2);
