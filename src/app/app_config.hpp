@@ -45,7 +45,8 @@ struct AppConfig {
   planner::WallFollowerOptions wall_follower;   // the edge pass along the walls
   planner::RelocalizationOptions relocalization;  // finding the place again in the robot's own map
   planner::StartStretchOptions loop_closure;      // the edge pass recognising its start stretch
-  planner::RoomSegmentationOptions rooms;         // rooms of the belief (cleaner.room_first)
+  planner::RoomSegmentationOptions rooms;         // rooms of the belief (cleaner.room_first, the coverage plan)
+  planner::CoveragePlannerOptions coverage_plan;  // the whole floor as rooms, cells and a tour (cleaner.cell_tour)
   planner::ApartmentCleanerOptions cleaner;     // the whole-apartment run
   eval::IdealCoverageOptions ideal;             // `meander ideal`: the yardstick run on the true floor
 
@@ -74,6 +75,7 @@ struct AppConfig {
     s.push_back(MakeOptionSection("relocalization", relocalization));
     s.push_back(MakeOptionSection("loop_closure", loop_closure));
     s.push_back(MakeOptionSection("rooms", rooms));
+    s.push_back(MakeOptionSection("coverage_plan", coverage_plan));
     s.push_back(MakeOptionSection("cleaner", cleaner));
     s.push_back(MakeOptionSection("ideal", ideal));
     return s;

@@ -52,6 +52,37 @@ nlohmann::json RelocalizationJson(const std::vector<planner::RelocalizationRecor
   return out;
 }
 
+// The first coverage plan (rooms, cells with their lanes, the tour) and every plan's record.
+nlohmann::json PlanJson(const planner::CoveragePlan& plan, const std::vector<planner::PlanRecord>& records) {
+  nlohmann::json rooms = nlohmann::json::array(), cells = nlohmann::json::array(), tour = nlohmann::json::array();
+  for (const planner::PlannedRoom& r : plan.rooms)
+    rooms.push_back({{"direction_rad", r.direction}, {"own_walls", r.own_walls}, {"area_m2", r.area_m2}, {"open_m2", r.open_m2}});
+  for (const planner::PlannedCell& c : plan.cells) {
+    nlohmann::json lanes = nlohmann::json::array();
+    for (const planner::SweepLane& l : c.cell.lanes) lanes.push_back({l.a.x(), l.a.y(), l.b.x(), l.b.y()});
+    cells.push_back({{"room", c.room}, {"lanes", lanes}});
+  }
+  for (const planner::PlannedStep& st : plan.tour)
+    tour.push_back({{"cell", st.cell}, {"corner", st.corner}, {"adjoins_map", st.adjoins_map}});
+  nlohmann::json plans = nlohmann::json::array();
+  for (const planner::PlanRecord& p : records)
+    plans.push_back({{"time_s", p.time},
+                     {"rooms", p.rooms},
+                     {"cells", p.cells},
+                     {"unreachable_cells", p.unreachable_cells},
+                     {"unadjoined_steps", p.unadjoined_steps},
+                     {"open_m2", p.open_m2},
+                     {"tour_length_m", p.tour_length_m},
+                     {"lane_length_m", p.lane_length_m},
+                     {"steps_done", p.steps_done},
+                     {"steps_skipped", p.steps_skipped},
+                     {"deviation", planner::ToString(p.deviation)}});
+  return {{"first_plan",
+           {{"rooms", rooms}, {"cells", cells}, {"tour", tour}, {"tour_length_m", plan.tour_length_m},
+            {"lane_length_m", plan.lane_length_m}, {"unreachable_cells", plan.unreachable_cells}}},
+          {"plans", plans}};
+}
+
 }  // namespace
 
 void RegisterCleanCommand(CLI::App& app) {
@@ -107,6 +138,7 @@ void RegisterCleanCommand(CLI::App& app) {
     c.cleaner.relocalization = config.relocalization;
     c.cleaner.loop_closure = config.loop_closure;
     c.cleaner.rooms = config.rooms;
+    c.cleaner.coverage_plan = config.coverage_plan;
     c.cleaner.wheel_calibration = config.wheel_calibration;
     c.cleaner.cleaner = config.cleaner;
     c.sim = config.sim;
@@ -214,6 +246,11 @@ void RegisterCleanCommand(CLI::App& app) {
       failed_plans += d.plans_failed;
     }
     const double transit_share = r.path_length_m > 0 ? r.transit_length_m / r.path_length_m : 0.0;
+    // The paper's efficiency measure (§10.4) against the physical limit: 1 when every cell of the
+    // cleanable floor is swept once by a port of the lane distance's width.
+    const double path_ratio = r.truth.cleanable_m2 > 0.0
+                                  ? r.path_length_m / (r.truth.cleanable_m2 / c.cleaner.cleaner.lane_distance)
+                                  : 0.0;
     // What the planner predicted its parts would clean against what they did (by its belief),
     // and how many it chose while it distrusted their kind's predictions (gain_trust.hpp).
     double predicted_m2 = 0.0, realised_m2 = 0.0, lowest_trust = 1.0;
@@ -244,6 +281,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"missed_behind_tight_gaps_m2", r.truth.missed_tight_m2},
         {"tight_gap_margin_m", c.coverage.tight_margin},
         {"path_length_m", r.path_length_m},
+        {"path_ratio", path_ratio},
         {"transit_length_m", r.transit_length_m},
         {"transit_share", transit_share},
         {"sim_time_s", r.sim_time_s},
@@ -327,6 +365,19 @@ void RegisterCleanCommand(CLI::App& app) {
       by_cause[eval::ToString(eval::RepeatCause(k))] = r.repeat_causes.m2[k];
     m["repeated_by_cause_m2"] = by_cause;
     m["transit_by_purpose_m"] = r.transit_by_purpose_m;
+    if (r.first_plan) {
+      double planning_sum = 0.0, planning_max = 0.0;
+      for (const planner::PlanRecord& p : r.plans) {
+        planning_sum += p.wall_seconds;
+        planning_max = std::max(planning_max, p.wall_seconds);
+      }
+      m["coverage_plans"] = {{"plans", r.plans.size()}, {"planning_wall_s", planning_sum}, {"planning_max_wall_s", planning_max}};
+      io::WriteFileAtomic(dir + "plan.json", PlanJson(*r.first_plan, r.plans).dump(2) + "\n");
+      draw.title = plan.name + ": the first coverage plan on the robot's map, " + std::to_string(r.first_plan->rooms.size()) +
+                   " rooms, " + std::to_string(r.first_plan->tour.size()) + " cells, " + std::to_string(r.plans.size() - 1) +
+                   " replans";
+      eval::DrawCoveragePlan(plan, *r.first_plan, draw).SavePng(dir + "plan.png");
+    }
     io::WriteFileAtomic(dir + "metrics.json", m.dump(2) + "\n");
 
     std::ostringstream sum;
@@ -346,6 +397,20 @@ void RegisterCleanCommand(CLI::App& app) {
     sum << r.parts.size() << " parts, " << r.nodes << " map nodes, path " << Fixed(r.path_length_m, 1)
         << " m (transit " << Fixed(100 * transit_share, 1) << " %), " << r.turns << " turns, "
         << Fixed(r.sim_time_s / 60.0, 1) << " min simulated in " << Fixed(r.wall_time_s, 1) << " s\n";
+    sum << "path ratio " << Fixed(path_ratio, 2) << " (path / (cleanable floor / lane distance): 1 sweeps every cell once)\n";
+    if (r.first_plan) {
+      int done = 0, skipped = 0;
+      for (const planner::PlanRecord& p : r.plans) {
+        done += p.steps_done;
+        skipped += p.steps_skipped;
+      }
+      sum << "coverage plan (plan.png, plan.json): " << r.first_plan->rooms.size() << " rooms, "
+          << r.first_plan->tour.size() << " cells, tour " << Fixed(r.first_plan->tour_length_m, 1) << " m between cells, lanes "
+          << Fixed(r.first_plan->lane_length_m, 1) << " m; planned " << r.plans.size() << " times (";
+      for (size_t k = 1; k < r.plans.size(); ++k)
+        sum << (k > 1 ? ", " : "") << planner::ToString(r.plans[k - 1].deviation);
+      sum << (r.plans.size() > 1 ? ")" : "no discrepancy)") << "; " << done << " cells driven, " << skipped << " skipped\n";
+    }
     sum << "path by motion (length, floor it alone swept, of that repeated):";
     for (size_t k = 0; k < r.by_motion.size(); ++k) {
       const eval::MotionShare& ms = r.by_motion[k];

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "meander/core/angles.hpp"
-#include "meander/eval/wall_axis.hpp"
+#include "meander/occupancy/wall_axis.hpp"
 #include "meander/occupancy/distance_transform.hpp"
 
 namespace meander::eval {
@@ -209,7 +209,7 @@ std::optional<Pose2> ChooseDock(const world::FloorPlan& plan, const CoverageOpti
   };
   constexpr double kAlong = 0.4;  // [m]
   const double kSnap = DegToRad(10.0);
-  const std::optional<double> axis = DominantWallDirection(g, blocked);
+  const std::optional<double> axis = occupancy::DominantWallDirection(g, blocked);
   struct WallFit {
     double heading = 0.0;
     double deviation = 0.0;  // range of the clearance within kAlong along the heading [m]

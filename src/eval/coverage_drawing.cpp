@@ -168,3 +168,44 @@ void WriteCoverageCountMap(const occupancy::PortCoverage& cleaned, const std::st
 }
 
 }  // namespace meander::eval
+
+namespace meander::eval {
+
+io::Canvas DrawCoveragePlan(const world::FloorPlan& plan, const planner::CoveragePlan& cp, const CoverageDrawOptions& o) {
+  PlanCanvas pc = DrawPlanBackground(plan, o);
+  io::Canvas& canvas = pc.canvas;
+  auto blend = [](io::Rgb a, io::Rgb b, double t) {
+    auto m = [t](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
+    return io::Rgb{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
+  };
+  ForEachPixelOver(canvas, pc.ppm, cp.geometry, [&](int c, int r, double x, double y) {
+    int gc = 0, gr = 0;
+    cp.geometry.CellOf(x, y, &gc, &gr);
+    if (!cp.geometry.Contains(gc, gr)) return;
+    const int room = cp.room_label[cp.geometry.Index(gc, gr)];
+    if (room >= 0) canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), PartColour(room * 7 + 3), 0.25));
+  });
+  const io::Rgb kTour{110, 110, 110}, kUnadjoined{220, 0, 0};
+  Eigen::Vector2d last = Eigen::Vector2d::Zero();
+  for (size_t k = 0; k < cp.tour.size(); ++k) {
+    const planner::PlannedStep& step = cp.tour[k];
+    const auto lanes = planner::StepLanes(cp, step);
+    if (lanes.empty()) continue;
+    if (k > 0) canvas.DashedLine(last, lanes.front().first, kTour, 1);
+    const io::Rgb colour = blend(PartColour(int(step.cell)), {0, 0, 0}, 0.25);
+    for (size_t i = 0; i < lanes.size(); ++i) {
+      canvas.Line(lanes[i].first, lanes[i].second, i == 0 && !step.adjoins_map ? kUnadjoined : colour, 2);
+      if (i + 1 < lanes.size()) canvas.Line(lanes[i].second, lanes[i + 1].first, colour, 1);
+    }
+    canvas.Circle(lanes.front().first, 0.04, colour, 1, true);
+    const Eigen::Vector2d px = canvas.ToPixel(lanes.front().first);
+    canvas.TextPx(int(px.x()) + 3, int(px.y()) - 3, std::to_string(k + 1), {20, 20, 20}, 0.3, 1);
+    last = lanes.back().second;
+  }
+  if (!o.title.empty()) canvas.TextPx(8, 18, o.title, {20, 20, 20}, 0.5, 1);
+  canvas.TextPx(8, 36, "rooms tinted; cells' lanes in colour, numbered in tour order; tour dashed; red: a first lane no map node borders",
+                {20, 20, 20}, 0.35, 1);
+  return std::move(pc.canvas);
+}
+
+}  // namespace meander::eval

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "meander/core/angles.hpp"
-#include "meander/eval/wall_axis.hpp"
+#include "meander/occupancy/wall_axis.hpp"
 #include "meander/planner/cell_tour.hpp"
 #include "meander/planner/grid_ways.hpp"
 
@@ -235,7 +235,7 @@ IdealCoverageRun RunIdealCoverage(const world::FloorPlan& plan, const Pose2& doc
   const occupancy::GridGeometry g = ToOccupancyGeometry(plan.grid);
   std::vector<uint8_t> blocked(g.size());
   for (size_t i = 0; i < blocked.size(); ++i) blocked[i] = plan.BlocksBelow(i, coverage.robot_height);
-  const double axis = DominantWallDirection(g, blocked).value_or(0.0);
+  const double axis = occupancy::DominantWallDirection(g, blocked).value_or(0.0);
   auto half = [&](double offset) {
     return [&progress, offset](double share) {
       if (progress) progress(offset + 0.5 * share);

@@ -42,6 +42,7 @@ const char* PartEndName(PartEnd end) {
     case PartEnd::kBlocked: return "blocked";
     case PartEnd::kCycleLimit: return "cycle_limit";
     case PartEnd::kCleaned: return "cleaned";
+    case PartEnd::kPlanDone: return "plan_done";
   }
   return "?";
 }
@@ -85,9 +86,21 @@ bool MeanderPart::Step() {
   return !done();
 }
 
+control::Lane MeanderPart::PlannedLine(size_t i) const {
+  const auto& [a, b] = spec_.planned_lanes[i];
+  const Eigen::Vector2d d = b - a;
+  return control::Lane{a, d.squaredNorm() > 1e-18 ? std::atan2(d.y(), d.x()) : spec_.lane_angle};
+}
+
 void MeanderPart::Begin() {
   const Pose2 est = filter_.Estimate();
   estimated_path_.push_back(est);
+  if (planned()) {
+    // The plan's line, not the estimate's: lanes lie where the plan put them next to the lanes
+    // cleaned before, and the controller draws the body onto the line from where the transit left it.
+    StartLane(PlannedLine(0));
+    return;
+  }
   control::Lane first{est.position(), spec_.lane_angle};
   side_ = spec_.next_side.value_or(Side::kLeft);
   if (spec_.guide == FirstLaneGuide::kWall) {
@@ -143,6 +156,9 @@ void MeanderPart::StartLane(const control::Lane& line) {
 }
 
 double MeanderPart::LaneLimit() const {
+  if (planned()) {
+    return line_.Along(spec_.planned_lanes[size_t(progress_.lane)].second);  // the planned end (the line starts at the lane's start)
+  }
   double limit = spec_.max_lane_length > 0 ? spec_.max_lane_length : kInf;
   // §10.1: a lane must not run beyond the previous lane, so that landmark nodes stay near.
   if (const auto prev = PreviousLane()) {
@@ -187,7 +203,7 @@ bool MeanderPart::SeesWall(const RangeScan& scan, const Pose2& est) const {
 }
 
 bool MeanderPart::AheadCleaned(const Pose2& est) const {
-  if (!spec_.cleaned_share) return false;
+  if (!spec_.cleaned_share || planned()) return false;
   if (progress_.lane == 0 && line_.Along(est.position()) < spec_.first_lane_cleaned_skip) return false;
   const Eigen::Vector2d dir = line_.direction();
   const Eigen::Vector2d a = est.position() + 0.05 * dir;
@@ -209,7 +225,12 @@ bool MeanderPart::DriveLane() {
     return false;
   }
   const RangeScan scan = robot_.ReadRanges();
+  if (planned() && line_.Along(est.position()) >= lane_limit_) {
+    FinishLane();  // the planned end
+    return false;
+  }
   if (FrontClearance(scan) < options_.front_stop || line_.Along(est.position()) > lane_limit_ + tolerance) {
+    if (planned() && line_.Along(est.position()) < lane_limit_ - options_.planned_short_tolerance) ++progress_.short_lanes;
     FinishLane();
     return false;
   }
@@ -224,6 +245,8 @@ bool MeanderPart::DriveLane() {
   }
   const WheelOdometry odo = Move(steering_.FollowLane(line_, est, robot_.CycleTime()), KOdo());
   if (robot_.Bumped()) {
+    if (planned() && line_.Along(filter_.Estimate().position()) < lane_limit_ - options_.planned_short_tolerance)
+      ++progress_.short_lanes;
     FinishLane();
     return true;
   }
@@ -247,7 +270,8 @@ bool MeanderPart::DriveLane() {
     since_node_ -= options_.node_distance;
     CaptureNode(PreviousLane().has_value());
     const double along = line_.Along(filter_.Estimate().position());
-    if (progress_.lane_nodes >= options_.max_snapshots || along + options_.node_distance > lane_limit_ + tolerance)
+    if (!planned() &&
+        (progress_.lane_nodes >= options_.max_snapshots || along + options_.node_distance > lane_limit_ + tolerance))
       FinishLane();
   }
   return true;
@@ -349,6 +373,14 @@ void MeanderPart::ProcessPending(bool flush) {
 
 void MeanderPart::FinishLane() {
   ++progress_.lanes_done;
+  if (planned()) {
+    if (size_t(progress_.lanes_done) >= spec_.planned_lanes.size()) {
+      Finish(PartEnd::kPlanDone);
+      return;
+    }
+    PlanSwitch();
+    return;
+  }
   if (progress_.lane_nodes < 2) {
     Finish(PartEnd::kNoSpace);  // the lane did not fit
     return;
@@ -361,6 +393,22 @@ void MeanderPart::FinishLane() {
   // the other way) this is a right turn when lane 0's was a left one.
   target_heading_ = WrapAngle(lanes_.front().line.angle + SideSign(side_) * kPi / 2);
   since_compass_ = 0.0;
+  progress_.phase = PartPhase::kTurnToSwitch;
+}
+
+void MeanderPart::PlanSwitch() {
+  // Straight from here to the next lane's start (the paper's perpendicular switch where the lanes'
+  // ends line up, as in the yardstick run): turn toward it, drive, turn onto the lane.
+  next_line_ = PlannedLine(size_t(progress_.lanes_done));
+  const Eigen::Vector2d to = next_line_.start - filter_.Estimate().position();
+  since_compass_ = 0.0;
+  steering_.Reset();
+  if (to.norm() < options_.planned_switch_min) {
+    target_heading_ = next_line_.angle;
+    progress_.phase = PartPhase::kTurnToLane;
+    return;
+  }
+  target_heading_ = std::atan2(to.y(), to.x());
   progress_.phase = PartPhase::kTurnToSwitch;
 }
 
@@ -387,6 +435,17 @@ bool MeanderPart::Turn() {
 }
 
 void MeanderPart::AfterTurnToSwitch() {
+  if (planned()) {
+    // The next lane's start must be reachable without touching what the front beams see.
+    const double need = (next_line_.start - filter_.Estimate().position()).norm();
+    if (FrontClearance(robot_.ReadRanges()) < need) {
+      Finish(PartEnd::kNoSpace);
+      return;
+    }
+    steering_.Reset();
+    progress_.phase = PartPhase::kSwitch;
+    return;
+  }
   // Facing the side of the next lane: it fits when the body, one lane distance further, still
   // keeps side_clearance from whatever the front beams see.
   const double free = FrontClearance(robot_.ReadRanges());

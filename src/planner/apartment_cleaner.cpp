@@ -62,6 +62,16 @@ const char* ToString(CleanerMode m) {
   return "?";
 }
 
+const char* ToString(PlanDeviation d) {
+  switch (d) {
+    case PlanDeviation::kNone: return "none";
+    case PlanDeviation::kTransitFailed: return "transit_failed";
+    case PlanDeviation::kPartCut: return "part_cut";
+    case PlanDeviation::kShortLanes: return "short_lanes";
+  }
+  return "?";
+}
+
 const char* ToString(TransitPurpose p) {
   switch (p) {
     case TransitPurpose::kNone: return "none";
@@ -228,6 +238,8 @@ bool ApartmentCleaner::RunPart(const meander::PartSpec& spec, const std::functio
   Cycle(on_cycle);
   record.part_id = spec.part_id;
   record.end = meander::PartEndName(part.end_reason());
+  record.why = part.end_reason();
+  record.short_lanes = part.progress().short_lanes;
   bumped_ = part.end_reason() == meander::PartEnd::kBlocked || part.progress().bumps > 0;
   if (part.end_reason() == meander::PartEnd::kBlocked) MarkContact(0.0);
   record.lanes = int(part.lanes().size());
@@ -853,7 +865,7 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   first.partial_last_lane = true;
   first.wall_clearance = config_.cleaner.wall_clearance;
   first.wall_lost_distance = config_.cleaner.wall_lost_distance;
-  RunPart(first, on_cycle, PartRecord{}, 0);
+  RunPart(first, on_cycle, PartRecord{}, config_.cleaner.first_part_lanes);
 
   const TransitPlanner transit(config_.transit);
   TransitPlannerOptions tight = config_.transit;
@@ -1126,122 +1138,139 @@ void ApartmentCleaner::CleanParts(const TransitPlanner& transit, const TransitPl
 }
 
 void ApartmentCleaner::CleanCells(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle) {
-  const occupancy::OccupancyGrid2D grid = BeliefGrid();
-  const occupancy::GridGeometry& g = grid.geometry;
-  const Eigen::Vector2d start_position = filter_.Estimate().position();
-  // Inside the walls: what a fill from the robot through cells no beam saw occupied reaches. If
-  // it leaks out to the grid's edge (a wall the pass did not see whole), known-free floor only.
-  std::vector<uint8_t> inside(g.size(), 0);
-  {
-    int c0 = 0, r0 = 0;
-    g.CellOf(start_position.x(), start_position.y(), &c0, &r0);
-    if (!g.Contains(c0, r0)) return;
-    bool leaked = false;
-    std::vector<size_t> stack = {g.Index(c0, r0)};
-    inside[stack.back()] = 1;
-    while (!stack.empty()) {
-      const size_t i = stack.back();
-      stack.pop_back();
-      const int c = int(i % size_t(g.width)), r = int(i / size_t(g.width));
-      if (c == 0 || r == 0 || c == g.width - 1 || r == g.height - 1) leaked = true;
-      const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-      for (const auto& d : nb) {
-        const int nc = c + d[0], nr = r + d[1];
-        if (!g.Contains(nc, nr)) continue;
-        const size_t j = g.Index(nc, nr);
-        if (inside[j] || grid.cells[j] == occupancy::CellState::kOccupied) continue;
-        inside[j] = 1;
-        stack.push_back(j);
-      }
-    }
-    if (leaked)
-      for (size_t i = 0; i < g.size(); ++i) inside[i] = grid.cells[i] == occupancy::CellState::kFree;
-  }
-  // Centres where the body clears every seen obstacle and the port sweeps nothing cleaned (half
-  // a port from it: the lanes meet the pass's band edge to edge).
-  std::vector<uint8_t> occupied(g.size(), 0), cleaned(g.size(), 0);
-  for (size_t i = 0; i < g.size(); ++i) {
-    occupied[i] = grid.cells[i] == occupancy::CellState::kOccupied;
-    cleaned[i] = cleaned_->PassesAt(g.CellCenter(i)) > 0;
-  }
-  const std::vector<float> to_occupied = occupancy::DistanceToMask(g, occupied);
-  const std::vector<float> to_cleaned = occupancy::DistanceToMask(g, cleaned);
-  const double need = config_.robot.radius() + config_.candidates.lane_margin + std::sqrt(2.0) * g.resolution;
-  const double keep = 0.5 * config_.cleaner.port_width - 0.5 * g.resolution;
-  std::vector<uint8_t> drivable(g.size(), 0), open(g.size(), 0);
-  for (size_t i = 0; i < g.size(); ++i) {
-    drivable[i] = inside[i] && to_occupied[i] >= need;
-    open[i] = drivable[i] && to_cleaned[i] >= keep;
-  }
-  BoustrophedonOptions bo;
-  bo.lane_distance = config_.cleaner.lane_distance;
-  bo.edge_strip = config_.cleaner.cell_edge_strip;
-  bo.edge_min_length = config_.candidates.min_lane_length;
-  const std::vector<BoustrophedonCell> cells = DecomposeBoustrophedon(g, open, dock_.theta, bo);
-  // The order: a tour over the ways the body has on the drivable floor, from here to the dock.
-  GridWays ways(g, drivable, config_.cleaner.port_width, 0.0);
-  const CellTour tour = PlanCellTour(ways, cells, start_position, dock_.position());
-
-  for (const auto& [cell, corner] : tour.steps) {
-    if (OutOfTime() || next_part_id_ >= config_.cleaner.max_parts) break;
+  CoveragePlannerOptions plan_options = config_.coverage_plan;
+  plan_options.rooms = config_.rooms;
+  const double lane_distance = config_.cleaner.lane_distance;
+  for (int replan = 0; replan <= config_.cleaner.cell_replans && !OutOfTime(); ++replan) {
     if (bumped_) BackOff(on_cycle);
-    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> lanes = DrivenLanes(cells[cell], corner);
-    const occupancy::OccupancyGrid2D now = BeliefGrid();
-    const FootprintChecker checker(now, config_.robot.radius());
-    // The first lane starts where the body is known to fit (a transit ends there), up to a lane
-    // distance into the lane.
-    auto& [a0, b0] = lanes.front();
-    const double len0 = (b0 - a0).norm();
-    const Eigen::Vector2d u = len0 > 1e-9 ? Eigen::Vector2d((b0 - a0) / len0) : Eigen::Vector2d(1, 0);
-    double skip = 0.0;
-    while (skip <= bo.lane_distance && skip < len0 && !checker.IsValidExact(a0 + skip * u, config_.candidates.lane_margin))
-      skip += g.resolution;
-    if (skip > bo.lane_distance || len0 - skip < config_.candidates.min_lane_length) continue;
-    a0 += skip * u;
-    // Cleaned by then (a part before ran over it)? Then not worth a part.
-    double lane_sum = 0.0, uncleaned = 0.0;
-    for (const auto& [a, b] : lanes) {
-      const double len = (b - a).norm();
-      lane_sum += len;
-      uncleaned += len * (1.0 - cleaned_->CleanedShare(a, b, config_.cleaner.port_width));
-    }
-    if (uncleaned < 0.3 * lane_sum) continue;
-    PartCandidate cand;
-    cand.border = BorderKind::kFreeFloor;
-    cand.start = Pose2(a0.x(), a0.y(), std::atan2(u.y(), u.x()));
-    cand.first_lane_length = (b0 - a0).norm();
-    const Eigen::Vector2d left(-u.y(), u.x());
-    const Eigen::Vector2d across = lanes.size() > 1 ? Eigen::Vector2d(lanes[1].first - a0) : left;
-    cand.side = across.dot(left) >= 0.0 ? +1 : -1;
-    const Eigen::Vector2d away = double(cand.side) * left;
-    // Its previous lane (§10.1): the map nodes beside the first lane, away from the cell.
-    std::vector<std::pair<double, int>> border;
-    for (const PlannerPart& part : PlannerParts()) {
-      for (const PlannerLane& l : part.lanes) {
-        for (const PlannerNode& n : l.nodes) {
-          const Eigen::Vector2d q = n.position - a0;
-          const double t = q.dot(u), off = -q.dot(away);
-          if (t >= -config_.candidates.border_tolerance && t <= cand.first_lane_length + config_.candidates.border_tolerance &&
-              off > -config_.candidates.border_tolerance && off <= bo.lane_distance + config_.candidates.border_tolerance) {
-            border.push_back({t, n.id});
-            if (cand.parent_part < 0) cand.parent_part = part.part_id;
+    // Plan the whole floor still to clean on the belief as it is now.
+    const auto t0 = std::chrono::steady_clock::now();
+    const occupancy::OccupancyGrid2D grid = BeliefGrid();
+    CoveragePlanInput input;
+    input.belief = &grid;
+    input.cleaned = cleaned_.get();
+    for (int i = 0; i < map_.size(); ++i) input.nodes.push_back(map_.node(i).estimate.position());
+    input.start = filter_.Estimate().position();
+    input.end = dock_.position();
+    input.fallback_direction = dock_.theta;
+    input.clearance = config_.robot.radius() + config_.candidates.lane_margin + std::sqrt(2.0) * grid.geometry.resolution;
+    input.lane_distance = lane_distance;
+    input.port_width = config_.cleaner.port_width;
+    input.edge_strip = config_.cleaner.cell_edge_strip;
+    input.min_lane_length = config_.cleaner.cell_min_lane;
+    CoveragePlan plan = PlanCoverage(input, plan_options);
+    PlanRecord record;
+    record.time = robot_.Now();
+    record.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    record.rooms = int(plan.rooms.size());
+    record.cells = int(plan.tour.size());
+    record.unreachable_cells = plan.unreachable_cells;
+    for (const PlannedRoom& r : plan.rooms) record.open_m2 += r.open_m2;
+    for (const PlannedStep& st : plan.tour) record.unadjoined_steps += !st.adjoins_map;
+    record.tour_length_m = plan.tour_length_m;
+    record.lane_length_m = plan.lane_length_m;
+    plan_records_.push_back(record);
+    PlanRecord& done = plan_records_.back();
+    if (plan.empty()) break;
+
+    for (const PlannedStep& step : plan.tour) {
+      if (OutOfTime() || next_part_id_ >= config_.cleaner.max_parts) break;
+      if (bumped_) BackOff(on_cycle);
+      std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> lanes = StepLanes(plan, step);
+      const occupancy::OccupancyGrid2D now = BeliefGrid();
+      const FootprintChecker checker(now, config_.robot.radius());
+      // The first lane starts where the body is known to fit (a transit ends there), up to a lane
+      // distance into the lane; a first lane with no such start is left to the leftovers.
+      while (!lanes.empty()) {
+        auto& [a, b] = lanes.front();
+        const double len = (b - a).norm();
+        const Eigen::Vector2d dir = len > 1e-9 ? Eigen::Vector2d((b - a) / len) : Eigen::Vector2d(1, 0);
+        double skip = 0.0;
+        while (skip <= lane_distance && skip < len && !checker.IsValidExact(a + skip * dir, config_.candidates.lane_margin))
+          skip += grid.geometry.resolution;
+        if (skip <= lane_distance && len - skip >= 0.5 * lane_distance) {
+          a += skip * dir;
+          break;
+        }
+        lanes.erase(lanes.begin());
+      }
+      if (lanes.empty()) {
+        ++done.steps_skipped;
+        continue;
+      }
+      const Eigen::Vector2d a0 = lanes.front().first, b0 = lanes.front().second;
+      const double len0 = (b0 - a0).norm();
+      const Eigen::Vector2d u = len0 > 1e-9 ? Eigen::Vector2d((b0 - a0) / len0) : Eigen::Vector2d(1, 0);
+      // Cleaned by then (a transit or a part before ran over it)? Then not worth a part.
+      double lane_sum = 0.0, uncleaned = 0.0;
+      for (const auto& [a, b] : lanes) {
+        const double len = (b - a).norm();
+        lane_sum += len;
+        uncleaned += len * (1.0 - cleaned_->CleanedShare(a, b, config_.cleaner.port_width));
+      }
+      if (uncleaned < 0.3 * lane_sum) {
+        ++done.steps_skipped;
+        continue;
+      }
+      PartCandidate cand;
+      cand.border = BorderKind::kFreeFloor;
+      cand.start = Pose2(a0.x(), a0.y(), std::atan2(u.y(), u.x()));
+      cand.first_lane_length = (b0 - a0).norm();
+      const Eigen::Vector2d left(-u.y(), u.x());
+      const Eigen::Vector2d across = lanes.size() > 1 ? Eigen::Vector2d(lanes[1].first - a0) : left;
+      cand.side = across.dot(left) >= 0.0 ? +1 : -1;
+      const Eigen::Vector2d away = double(cand.side) * left;
+      // Its previous lane (§10.1): the map nodes beside the first lane, away from the cell.
+      std::vector<std::pair<double, int>> border;
+      for (const PlannerPart& part : PlannerParts()) {
+        for (const PlannerLane& l : part.lanes) {
+          for (const PlannerNode& n : l.nodes) {
+            const Eigen::Vector2d q = n.position - a0;
+            const double t = q.dot(u), off = -q.dot(away);
+            if (t >= -config_.candidates.border_tolerance && t <= cand.first_lane_length + config_.candidates.border_tolerance &&
+                off > -config_.candidates.border_tolerance && off <= lane_distance + config_.candidates.border_tolerance) {
+              border.push_back({t, n.id});
+              if (cand.parent_part < 0) cand.parent_part = part.part_id;
+            }
           }
         }
       }
+      std::sort(border.begin(), border.end());
+      for (const auto& [t, id] : border) cand.border_node_ids.push_back(id);
+      cand.predicted_lanes = lanes;
+      cand.gain_m2 = uncleaned * config_.cleaner.port_width;
+      const TransitResult way = plan_to(checker, filter_.Estimate().position(), cand.start.position());
+      if (!way.ok()) {
+        ++done.steps_skipped;
+        continue;
+      }
+      const size_t parts_before = parts_.size();
+      const bool reached = GoAndRunPart(cand, way, plan_to, 1.0, on_cycle, 0.0, true);
+      ++done.steps_done;
+      if (!reached) {
+        done.deviation = PlanDeviation::kTransitFailed;
+        break;
+      }
+      if (parts_.size() > parts_before) {
+        const PartRecord& ran = parts_[parts_before];
+        if (ran.why != meander::PartEnd::kPlanDone && ran.why != meander::PartEnd::kCycleLimit) {
+          done.deviation = PlanDeviation::kPartCut;
+          break;
+        }
+        if (ran.short_lanes > 0) {
+          done.deviation = PlanDeviation::kShortLanes;
+          break;
+        }
+      }
     }
-    std::sort(border.begin(), border.end());
-    for (const auto& [t, id] : border) cand.border_node_ids.push_back(id);
-    cand.predicted_lanes = lanes;
-    cand.gain_m2 = uncleaned * config_.cleaner.port_width;
-    const TransitResult plan = plan_to(checker, filter_.Estimate().position(), cand.start.position());
-    if (!plan.ok()) continue;
-    GoAndRunPart(cand, plan, plan_to, 1.0, on_cycle, config_.cleaner.cell_cleaned_lookahead);
+    if (!first_plan_) first_plan_ = std::move(plan);
+    if (done.deviation == PlanDeviation::kNone) break;
   }
 }
 
 bool ApartmentCleaner::GoAndRunPart(const PartCandidate& cand, const TransitResult& plan, const PlanTo& plan_to,
                                     double gain_trust, const std::function<void(const CleanerStatus&)>& on_cycle,
-                                    double cleaned_lookahead) {
+                                    double cleaned_lookahead, bool planned) {
   SetTransit(TransitPurpose::kToPart);
   const size_t contacts_before = contacts_.size();
   bool arrived = Follow(plan.path, cand.start.theta, on_cycle);
@@ -1304,7 +1333,13 @@ bool ApartmentCleaner::GoAndRunPart(const PartCandidate& cand, const TransitResu
   spec.flip_side_when_blocked = true;
   spec.partial_last_lane = true;
   spec.wall_clearance = config_.cleaner.wall_clearance;
-  const int max_lanes = int(cand.predicted_lanes.size()) + config_.cleaner.extra_lanes;
+  int max_lanes = int(cand.predicted_lanes.size()) + config_.cleaner.extra_lanes;
+  if (planned) {
+    // The plan's lanes, and only those (the rules above do not apply to them).
+    spec.planned_lanes = cand.predicted_lanes;
+    spec.cleaned_share = nullptr;
+    max_lanes = 0;
+  }
   PartRecord rec;
   rec.parent = cand.parent_part;
   rec.border = ToString(cand.border);

@@ -11,7 +11,8 @@ constexpr size_t kNone = GridWays::kNoCell;
 }  // namespace
 
 CellTour PlanCellTour(GridWays& ways, const std::vector<BoustrophedonCell>& cells, const Eigen::Vector2d& start,
-                      const Eigen::Vector2d& end, const std::function<void(double)>& progress) {
+                      const Eigen::Vector2d& end, const std::function<void(double)>& progress,
+                      const std::function<double(size_t cell, int corner)>& entry_cost) {
   std::vector<size_t> items;
   for (size_t c = 0; c < cells.size(); ++c)
     if (!cells[c].lanes.empty()) items.push_back(c);
@@ -72,6 +73,13 @@ CellTour PlanCellTour(GridWays& ways, const std::vector<BoustrophedonCell>& cell
     bool any = false;
     for (int m = 0; m < 4; ++m) any = any || dist[states][i * 4 + size_t(m)] < kInf;
     if (any) reach.push_back(i);
+  }
+  if (entry_cost) {
+    for (size_t x = 0; x < states; ++x) {
+      const double extra = entry_cost(items[x / 4], int(x % 4));
+      for (size_t row = 0; row <= states; ++row)
+        if (dist[row][x] < kInf) dist[row][x] += extra;
+    }
   }
   constexpr double kNoWay = 1e9;  // [m] between cells no way joins: keeps the sums finite
   auto finite = [](double v) { return v < kInf ? v : kNoWay; };

@@ -1,4 +1,4 @@
-#include "meander/eval/wall_axis.hpp"
+#include "meander/occupancy/wall_axis.hpp"
 
 #include <gtest/gtest.h>
 
@@ -57,7 +57,7 @@ TEST(WallAxis, TheDirectionOfWallsDrawnAtAnyAngleIsFoundWithinSixHundredthsOfADe
   for (const double res : {0.02, 0.05})
     for (const double deg : {3.0, 17.0, 20.0, 33.0, 45.0, 62.0, 81.0}) {
       const PlanFields f = Fields(TurnedRooms(deg, res));
-      const std::optional<double> axis = DominantWallDirection(f.g, f.blocked);
+      const std::optional<double> axis = occupancy::DominantWallDirection(f.g, f.blocked);
       ASSERT_TRUE(axis.has_value()) << deg << " deg";
       EXPECT_LT(QuarterError(*axis, DegToRad(deg)), DegToRad(0.06)) << deg << " deg at " << res << " m: " << RadToDeg(*axis);
     }
@@ -66,7 +66,7 @@ TEST(WallAxis, TheDirectionOfWallsDrawnAtAnyAngleIsFoundWithinSixHundredthsOfADe
 // In the grid's axes the walls' faces are exact, and so is the direction: 0, not a step near it.
 TEST(WallAxis, WallsInTheGridsAxesGiveExactlyZero) {
   const PlanFields f = Fields(TurnedRooms(0.0, 0.05));
-  const std::optional<double> axis = DominantWallDirection(f.g, f.blocked);
+  const std::optional<double> axis = occupancy::DominantWallDirection(f.g, f.blocked);
   ASSERT_TRUE(axis.has_value());
   EXPECT_EQ(*axis, 0.0);
 }

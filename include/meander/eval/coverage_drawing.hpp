@@ -12,6 +12,7 @@
 #include "meander/io/canvas.hpp"
 #include "meander/occupancy/port_coverage.hpp"
 #include "meander/planner/apartment_cleaner.hpp"
+#include "meander/planner/coverage_plan.hpp"
 #include "meander/world/floor_plan.hpp"
 
 namespace meander::eval {
@@ -50,6 +51,12 @@ io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGr
 // the chosen one bold with its transit path, and the estimated pose.
 io::Canvas DrawDecision(const world::FloorPlan& plan, const planner::DecisionSnapshot& decision,
                         int candidates_shown, const CoverageDrawOptions& options = {});
+
+// A coverage plan (planner/coverage_plan) over the true plan: its rooms tinted, each cell's lanes
+// in the cell's colour, the tour as grey dashes from one cell's last lane to the next one's first
+// (numbered in tour order), first lanes no map node borders in red.
+io::Canvas DrawCoveragePlan(const world::FloorPlan& plan, const planner::CoveragePlan& coverage_plan,
+                            const CoverageDrawOptions& options = {});
 
 // Distinct colour of part k (cycled).
 io::Rgb PartColour(int part);

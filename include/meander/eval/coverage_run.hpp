@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,8 @@ struct CleaningRunResult {
   planner::EdgePassRecord edge_pass;        // robot side: how the edge pass went
   planner::SweepRecord sweeps;              // robot side: how the final sweeps went
   std::vector<planner::RelocalizationRecord> relocalizations;  // robot side: whole-map place searches on the way
+  std::optional<planner::CoveragePlan> first_plan;  // robot side: the cell tour's first coverage plan
+  std::vector<planner::PlanRecord> plans;           // robot side: it and every replan
   int collisions = 0;
   int turns = 0;                            // turns on the spot (true path, heading change > 45° without moving)
   double turn_angle_rad = 0.0;              // total |heading change| of the true path

@@ -43,7 +43,8 @@ enum class PartPhase { kStart, kLane, kTurnToSwitch, kSwitch, kTurnToLane, kDone
 const char* PhaseName(PartPhase phase);
 
 // Why a part ended.
-enum class PartEnd { kNone, kMaxLanes, kNoSpace, kBlocked, kCycleLimit, kCleaned };
+// kPlanDone: every lane of PartSpec::planned_lanes was driven.
+enum class PartEnd { kNone, kMaxLanes, kNoSpace, kBlocked, kCycleLimit, kCleaned, kPlanDone };
 const char* PartEndName(PartEnd end);
 
 struct PartProgress {
@@ -55,6 +56,7 @@ struct PartProgress {
   int cycles = 0;          // control cycles so far
   int homing_calls = 0;    // homing method invocations
   int bumps = 0;           // bumper events seen
+  int short_lanes = 0;     // planned lanes ended more than planned_short_tolerance before their planned end
 };
 
 // One lane as the part drove it: the ideal line it followed and the ids of its nodes.
@@ -132,6 +134,9 @@ class MeanderPart {
   bool SeesWall(const RangeScan& scan, const Pose2& est) const;
   double LaneLimit() const;  // along-lane limit of the current lane [m]
   double KOdo() const;
+  bool planned() const { return !spec_.planned_lanes.empty(); }
+  control::Lane PlannedLine(size_t i) const;  // the line of planned lane i, from its start
+  void PlanSwitch();                          // after a planned lane: toward the next lane's start
 
   MeanderPartOptions options_;
   control::LaneControllerOptions controller_options_;

@@ -25,6 +25,11 @@ struct MeanderPartOptions {
   double cleaned_stop_share = 0.8;
   // With PartSpec::partial_last_lane: the shortest step to a closer last lane [m].
   double min_partial_shift = 0.08;
+  // Planned parts (PartSpec::planned_lanes): a lane that an obstacle ends more than this before
+  // its planned end counts as short (the executor replans); a lane switch shorter than this is
+  // only a turn.
+  double planned_short_tolerance = 0.15;  // [m]
+  double planned_switch_min = 0.02;       // [m]
   // A first lane along a wall ends where the wall bends (WallBendDetector): when its range
   // corrections turn the estimate by more than wall_bend_limit within wall_bend_window of travel.
   // A straight wall's corrections only undo the odometry's heading drift (η = ∓0.025: about
@@ -52,6 +57,8 @@ struct MeanderPartOptions {
     v("cleaned_lookahead", cleaned_lookahead, 0.05, 5.0, "whole-apartment runs: strip ahead checked for cleaned floor [m] (0.3)");
     v("cleaned_strip", cleaned_strip, 0.01, 2.0, "whole-apartment runs: width of that strip [m] (0.15, half the port)");
     v("min_partial_shift", min_partial_shift, 0.0, 2.0, "whole-apartment runs: shortest step to a closer last lane beside an obstacle [m] (0.08)");
+    v("planned_short_tolerance", planned_short_tolerance, 0.0, 10.0, "planned parts: a lane ended this much before its planned end is short [m] (0.15)");
+    v("planned_switch_min", planned_switch_min, 0.0, 1.0, "planned parts: a lane switch shorter than this is only a turn [m] (0.02)");
     v("wall_bend_limit", wall_bend_limit, 0.0, 3.2, "a first lane along a wall ends where its range corrections turn the estimate by more than this within wall_bend_window [rad] (0: off, the paper's part; clean runs: cleaner.wall_bend_limit)");
     v("wall_bend_window", wall_bend_window, 0.05, 10.0, "... of lane travel [m] (0.5)");
     v("wall_lost_gate", wall_lost_gate, 0.01, 1.0, "whole-apartment runs: a side beam sees the wall the first lane follows when its reading is this near the distance expected [m] (0.15)");

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <functional>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "meander/core/sensor_data.hpp"
 #include "meander/topomap/map_node.hpp"
@@ -84,6 +86,15 @@ struct PartSpec {
   // its homing correction (the cleaner corrects against its own occupancy map there). Empty: none
   // (the paper's part).
   std::function<void(const RangeScan&)> before_node;
+  // A planned part (the cleaner's coverage plan, planner/coverage_planner): lane i runs from
+  // planned_lanes[i].first to .second (map frame) and the part ends after the last one, so that
+  // the part cleans what the plan laid out and nothing else: lane ends come from the plan, not
+  // from the previous lane's extent, max_lane_length or cleaned_share (which it ignores); a lane
+  // switch drives straight from where a lane ended to the next lane's start. Obstacles still end
+  // a lane early (PartProgress::short_lanes counts them), and a next lane the body cannot reach
+  // ends the part (kNoSpace, kBlocked): the plan's executor replans what is left. Empty: the
+  // paper's part, lanes as long as the rules above let them be.
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> planned_lanes;
 };
 
 }  // namespace meander::meander

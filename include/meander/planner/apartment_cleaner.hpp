@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "meander/meander/meander_part_options.hpp"
 #include "meander/occupancy/occupancy_map.hpp"
 #include "meander/occupancy/port_coverage.hpp"
+#include "meander/planner/coverage_planner.hpp"
 #include "meander/planner/gain_trust.hpp"
 #include "meander/planner/leftover_sweep.hpp"
 #include "meander/planner/part_candidate_generator.hpp"
@@ -327,6 +329,14 @@ struct ApartmentCleanerOptions {
   // [m] with cell_tour: a cell's lanes look this far ahead for cleaned floor (the pass's band),
   // not part.cleaned_lookahead's 0.3: they run up to the band instead of stopping short of it.
   double cell_cleaned_lookahead = 0.1;
+  // With cell_tour: how often the rest of the tour may be planned again on the belief after the
+  // plan and the floor disagreed (a transit that did not get there, a lane cut short, a lane
+  // switch blocked).
+  int cell_replans = 30;
+  double cell_min_lane = 0.1;  // [m] with cell_tour: extra lanes shorter than this are left out
+  // Lanes of part 0 from the dock (0: part_lanes). A plan of the whole floor (cell_tour) wants
+  // the dock's room in its cells rather than in part 0's lanes, which end where their rules say.
+  int first_part_lanes = 0;
   // On the edge pass (and the island passes), a straight wall beside the body, while the estimate
   // heads within edge_axes_tolerance of the dock wall's direction or a right angle to it, corrects
   // the estimate as a line in exactly that direction (planner/axis_wall_tracker.hpp, §3.4's wall
@@ -547,6 +557,9 @@ struct ApartmentCleanerOptions {
     v("cell_tour", cell_tour, "with edge_pass_first: then the belief's uncleaned floor as boustrophedon cells, one part each, in a planned order (off)");
     v("cell_edge_strip", cell_edge_strip, 0.0, 2.0, "with cell_tour: a strip this wide beside a cell's lanes gets a lane [m] (0.1)");
     v("cell_cleaned_lookahead", cell_cleaned_lookahead, 0.0, 5.0, "with cell_tour: how far a cell's lanes look ahead for cleaned floor [m] (0.1; 0: part.cleaned_lookahead)");
+    v("cell_replans", cell_replans, 0, 10000, "with cell_tour: how often the rest of the tour is planned again after a discrepancy (30)");
+    v("cell_min_lane", cell_min_lane, 0.0, 10.0, "with cell_tour: extra lanes shorter than this are left out [m] (0.1)");
+    v("first_part_lanes", first_part_lanes, 0, 100000, "lanes of part 0 from the dock (0: part_lanes)");
     v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
   }
@@ -569,6 +582,7 @@ struct ApartmentCleanerConfig {
   RelocalizationOptions relocalization;
   StartStretchOptions loop_closure;
   RoomSegmentationOptions rooms;
+  CoveragePlannerOptions coverage_plan;
   ApartmentCleanerOptions cleaner;
 };
 
@@ -606,6 +620,33 @@ struct PartRecord {
   double predicted_gain_m2 = 0.0;
   double belief_gain_m2 = 0.0;  // what the belief says it cleaned
   double gain_trust = 1.0;      // the planner's trust in its kind's predicted gains when it chose the part (gain_trust.hpp)
+  meander::PartEnd why = meander::PartEnd::kNone;  // `end` as the part gave it
+  int short_lanes = 0;          // planned parts: lanes an obstacle ended before their planned end
+};
+
+// Why the executor of a coverage plan planned the rest again.
+enum class PlanDeviation {
+  kNone,           // the plan was driven to its end (or time ran out)
+  kTransitFailed,  // the way to a cell's first lane did not get there
+  kPartCut,        // a cell's part ended before its last planned lane (a switch blocked, a bump)
+  kShortLanes,     // an obstacle the belief did not have ended lanes before their planned end
+};
+const char* ToString(PlanDeviation d);
+
+// One coverage plan and what was done against it (the cell tour, cleaner.cell_tour).
+struct PlanRecord {
+  SimTime time = 0.0;           // [s] when it was planned
+  double wall_seconds = 0.0;    // planning time (not in the byte-identical outputs)
+  int rooms = 0;
+  int cells = 0;                // cells on the tour
+  int unreachable_cells = 0;
+  int unadjoined_steps = 0;     // tour steps whose first lane no map node borders (§10.1)
+  double open_m2 = 0.0;         // [m^2] the floor the plan may sweep
+  double tour_length_m = 0.0;   // [m] the ways between cells
+  double lane_length_m = 0.0;   // [m]
+  int steps_done = 0;           // cells driven before it ended or was planned again
+  int steps_skipped = 0;        // cells found cleaned by then, or their first lane blocked
+  PlanDeviation deviation = PlanDeviation::kNone;
 };
 
 // What the planner saw and chose at one decision, for a caller that wants to look (pictures of
@@ -708,6 +749,10 @@ class ApartmentCleaner {
   const SweepRecord& sweeps() const { return sweeps_; }
   // Whole-map place searches run on the way (RelocalizationOptions), and how many moved the cloud.
   const std::vector<RelocalizationRecord>& relocalization_records() const { return relocalization_records_; }
+  // The coverage plans of the cell tour (cleaner.cell_tour): the first as planned (plan.png), and
+  // a record of it and of every replan.
+  const std::optional<CoveragePlan>& first_plan() const { return first_plan_; }
+  const std::vector<PlanRecord>& plan_records() const { return plan_records_; }
   const CleanerStatus& status() const { return status_; }
 
  private:
@@ -750,14 +795,17 @@ class ApartmentCleaner {
   // obstacle is no part's gain in this round (0: all counts).
   void CleanParts(const TransitPlanner& transit, const TransitPlanner& tight_transit, const PlanTo& plan_to,
                   const std::function<void(const CleanerStatus&)>& on_cycle, double min_gain, double defer_band);
-  // cleaner.cell_tour: the uncleaned floor inside the belief's walls as boustrophedon cells, one
-  // part each, in a planned order.
+  // cleaner.cell_tour: the uncleaned floor inside the belief's walls planned as rooms, cells and
+  // a tour (planner/coverage_planner), each cell one part that drives the planned lanes; where
+  // the floor and the plan disagree, the rest is planned again on the belief as it is then.
   void CleanCells(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
   // Drives the planned transit to a chosen candidate's start (re-planned round what it bumps
   // into) and runs the part there; false when the start was not reached (it is dropped).
-  // cleaned_lookahead > 0: the part's PartSpec::cleaned_lookahead.
+  // cleaned_lookahead > 0: the part's PartSpec::cleaned_lookahead. planned: the part drives the
+  // candidate's predicted lanes as planned (PartSpec::planned_lanes).
   bool GoAndRunPart(const PartCandidate& cand, const TransitResult& plan, const PlanTo& plan_to, double gain_trust,
-                    const std::function<void(const CleanerStatus&)>& on_cycle, double cleaned_lookahead = 0.0);
+                    const std::function<void(const CleanerStatus&)>& on_cycle, double cleaned_lookahead = 0.0,
+                    bool planned = false);
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const PlanTo& plan_to,
@@ -897,6 +945,8 @@ class ApartmentCleaner {
   };
   std::unique_ptr<PassLog> pass_log_;  // null: nothing logged
   EdgePassRecord edge_pass_;
+  std::optional<CoveragePlan> first_plan_;
+  std::vector<PlanRecord> plan_records_;
   std::vector<RetraceSpan> retrace_spans_;  // stretches of estimated_path_ driven as retraces
   SweepRecord sweeps_;  // the final sweeps (both runs of SweepUp after an edge pass add up)
   std::vector<Eigen::Vector2d> edge_trail_;  // the first edge pass's estimated path, every 0.1 m

@@ -23,8 +23,10 @@ struct CellTour {
 };
 
 // A start or end off the allowed centres counts from the nearest allowed one within 0.5 m.
-// progress(0..1) after each search (may be empty). The ways' search state is overwritten.
+// progress(0..1) after each search (may be empty). entry_cost(cell, corner) [m] (may be empty):
+// added to every way into that cell at that corner. The ways' search state is overwritten.
 CellTour PlanCellTour(GridWays& ways, const std::vector<BoustrophedonCell>& cells, const Eigen::Vector2d& start,
-                      const Eigen::Vector2d& end, const std::function<void(double)>& progress = {});
+                      const Eigen::Vector2d& end, const std::function<void(double)>& progress = {},
+                      const std::function<double(size_t cell, int corner)>& entry_cost = {});
 
 }  // namespace meander::planner

@@ -1,4 +1,4 @@
-#include "meander/eval/wall_axis.hpp"
+#include "meander/occupancy/wall_axis.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "meander/core/angles.hpp"
 
-namespace meander::eval {
+namespace meander::occupancy {
 
 namespace {
 

@@ -1,8 +1,8 @@
 #pragma once
-// The plan's dominant wall direction (world side: a chosen dock faces along its wall, and the
-// first lane, along the dock's heading, must not run into that wall or away from it). Rooms are
-// mostly rectangles whatever the map's rotation, so the direction is taken modulo 90 degrees.
-// Pure function.
+// The dominant wall direction of a grid, modulo 90 degrees (rooms are mostly rectangles whatever
+// the map's rotation). A pure function both sides use: the world side for a chosen dock (it faces
+// along its wall, and the first lane, along the dock's heading, must not run into that wall or
+// away from it), the robot side for each room's lane direction on its own belief.
 
 #include <cstdint>
 #include <optional>
@@ -10,7 +10,7 @@
 
 #include "meander/occupancy/grid_2d.hpp"
 
-namespace meander::eval {
+namespace meander::occupancy {
 
 struct WallAxisOptions {
   double coarse_step = 0.004363;  // [rad] steps over the quarter turn (0.25 degrees)
