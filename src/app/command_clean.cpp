@@ -20,6 +20,7 @@
 #include "fixed_format.hpp"
 #include "part_outputs.hpp"
 #include "plan_argument.hpp"
+#include "planner_preset.hpp"
 
 namespace meander::app {
 namespace {
@@ -33,6 +34,7 @@ struct CleanFlags {
   std::string frames;         // folder for an image sequence of the run
   double frame_interval = 60.0;  // [s] simulated time between frames
   bool homing_csv = false;       // write homing.csv (every homing result against the truth)
+  std::string planner = "adjoining";  // planner_preset.hpp
 };
 
 // The robot's whole-map place searches: when, what set them off, what they found.
@@ -115,8 +117,16 @@ void RegisterCleanCommand(CLI::App& app) {
   cmd->add_option("--px-per-metre", clean->px_per_metre,
                   "Scale of the pictures in pixels per metre (0 = default, about 400 px across; max 400)")
       ->check(CLI::Range(0.0, 400.0));
+  cmd->add_option("--planner", clean->planner,
+                  "adjoining (the paper's greedy adjoining parts, §10.1) or planned (rooms, cells and a tour on the "
+                  "robot's map: configs/planned.yaml)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"adjoining", "planned"}));
   cmd->callback([plan_arg, flags, clean]() {
-    AppConfig config = LoadAppConfig(*flags);
+    CommonFlags with_preset = *flags;
+    if (clean->planner == "planned")
+      with_preset.sets.insert(with_preset.sets.begin(), PlannedPreset().begin(), PlannedPreset().end());
+    AppConfig config = LoadAppConfig(with_preset);
     if (clean->localization != "filter" && clean->localization != "perfect")
       throw InputError("command line", "--localization",
                        "'" + clean->localization + "' is not a localization mode; allowed: filter, perfect");
@@ -267,6 +277,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"seed", flags->seed},
         {"homing", clean->homing},
         {"localization", clean->localization},
+        {"planner", clean->planner},
         {"dock", {c.dock.x, c.dock.y, c.dock.theta}},
         {"dock_source", dock_source},
         {"coverage", r.truth.coverage},

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <limits>
 
@@ -140,6 +141,7 @@ void ApartmentCleaner::AbsorbNewNodes() {
   // §10.1: the obstacle map holds the range readings relative to each map node.
   for (; absorbed_nodes_ < map_.size(); ++absorbed_nodes_) {
     const topomap::MapNode& n = map_.node(absorbed_nodes_);
+    if (n.part_id == kWallTrailPart) continue;  // the wall loop inserted its scans on the way
     occupancy_.InsertScan(n.estimate, n.ranges);
   }
 }
@@ -477,6 +479,9 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
     BeginPassLog();
   }
   const size_t trail_begin = trail ? trail->size() : 0;
+  const int loop_lane = wall_loops_++;
+  double since_node = config_.part.node_distance;  // a node where the loop begins
+  pass_nodes_.clear();
   while (!OutOfTime() && travelled < max_length && bumps <= config_.cleaner.edge_pass_bumps) {
     const RangeScan scan = robot_.ReadRanges();
     const WheelOdometry odo = robot_.Step(follower.Step(scan, bumped));
@@ -524,6 +529,19 @@ ApartmentCleaner::WallLoopResult ApartmentCleaner::FollowWallLoop(
     const double moved = 0.5 * (std::abs(odo.ds_left) + std::abs(odo.ds_right));
     travelled += std::abs(0.5 * (odo.ds_left + odo.ds_right));
     UpdateOnTheWay(moved, &since_scan, &since_correction);
+    since_node += std::abs(0.5 * (odo.ds_left + odo.ds_right));
+    if (config_.cleaner.edge_nodes && since_node >= config_.part.node_distance - 1e-9) {
+      since_node = 0.0;
+      topomap::MapNode node;
+      node.part_id = kWallTrailPart;
+      node.lane_id = loop_lane;
+      node.view = robot_.CaptureView();
+      node.ranges = scan;
+      node.stamp = node.view.stamp;
+      node.cloud = filter_.cloud();
+      node.estimate = node.cloud.Estimate();
+      pass_nodes_.push_back({map_.AddNode(std::move(node)), estimated_path_.size()});
+    }
     Cycle(on_cycle);
     const double from_start = (filter_.Estimate().position() - start).norm();
     departed = departed || from_start > departure;
@@ -732,6 +750,19 @@ void ApartmentCleaner::CloseLoopAt(const StretchMatch& match, std::vector<Eigen:
   }
   for (size_t k = log.contacts_begin; k < contacts_.size(); ++k)
     contacts_[k] = move_of(log.contact_path_index[k - log.contacts_begin]).Transform(contacts_[k]);
+  // The pass's own map nodes move with the poses they were stored at, clouds and all.
+  for (const auto& [id, path_index] : pass_nodes_) {
+    if (path_index < log.path_begin) continue;
+    const Pose2& m = move_of(path_index);
+    topomap::MapNode& n = map_.mutable_node(id);
+    for (localization::Particle& p : n.cloud.mutable_particles()) {
+      const Pose2 q = m * p.pose();
+      p.x = q.x;
+      p.y = q.y;
+      p.theta = q.theta;
+    }
+    n.estimate = n.cloud.Estimate();
+  }
   if (trail) {
     trail->resize(std::min(trail->size(), trail_begin));
     for (const Pose2& p : corrected)
@@ -908,9 +939,10 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
   if (pass_first) edge_passes();
   const size_t parts_before_round = parts_.size();
   if (pass_first && config_.cleaner.cell_tour && !OutOfTime()) CleanCells(plan_to, on_cycle);
-  CleanParts(transit, tight_transit, plan_to, on_cycle,
-             split_rounds && !pass_first ? config_.cleaner.first_round_min_gain : config_.objective.min_gain,
-             pass_first ? config_.cleaner.edge_defer_band : first_band);
+  if (!(pass_first && config_.cleaner.cell_tour && !config_.cleaner.parts_after_cells))
+    CleanParts(transit, tight_transit, plan_to, on_cycle,
+               split_rounds && !pass_first ? config_.cleaner.first_round_min_gain : config_.objective.min_gain,
+               pass_first ? config_.cleaner.edge_defer_band : first_band);
   if (pass_first) note_parts_after_pass(parts_before_round);  // every part but part 0
 
   if (config_.cleaner.edge_pass && !pass_first) edge_passes();
@@ -1145,7 +1177,9 @@ void ApartmentCleaner::CleanCells(const PlanTo& plan_to, const std::function<voi
     if (bumped_) BackOff(on_cycle);
     // Plan the whole floor still to clean on the belief as it is now.
     const auto t0 = std::chrono::steady_clock::now();
-    const occupancy::OccupancyGrid2D grid = BeliefGrid();
+    // The bumper's contacts are obstacles to the plan, as to the candidates: a lane that bumped
+    // into what the beams do not see is not planned through it again.
+    const occupancy::OccupancyGrid2D grid = WithContacts(BeliefGrid(), 0);
     CoveragePlanInput input;
     input.belief = &grid;
     input.cleaned = cleaned_.get();
@@ -1153,7 +1187,8 @@ void ApartmentCleaner::CleanCells(const PlanTo& plan_to, const std::function<voi
     input.start = filter_.Estimate().position();
     input.end = dock_.position();
     input.fallback_direction = dock_.theta;
-    input.clearance = config_.robot.radius() + config_.candidates.lane_margin + std::sqrt(2.0) * grid.geometry.resolution;
+    input.clearance = config_.robot.radius() + config_.candidates.lane_margin + config_.cleaner.cell_clearance_cells * grid.geometry.resolution;
+    input.way_clearance = config_.robot.radius() + 0.5 * grid.geometry.resolution;
     input.lane_distance = lane_distance;
     input.port_width = config_.cleaner.port_width;
     input.edge_strip = config_.cleaner.cell_edge_strip;
@@ -1199,6 +1234,14 @@ void ApartmentCleaner::CleanCells(const PlanTo& plan_to, const std::function<voi
         continue;
       }
       const Eigen::Vector2d a0 = lanes.front().first, b0 = lanes.front().second;
+      // A start the body did not get to before is not tried again (the cell may be entered at
+      // another corner in a later plan).
+      const bool failed_before = std::any_of(failed_cell_starts_.begin(), failed_cell_starts_.end(),
+                                             [&](const Eigen::Vector2d& f) { return (f - a0).norm() < lane_distance; });
+      if (failed_before) {
+        ++done.steps_skipped;
+        continue;
+      }
       const double len0 = (b0 - a0).norm();
       const Eigen::Vector2d u = len0 > 1e-9 ? Eigen::Vector2d((b0 - a0) / len0) : Eigen::Vector2d(1, 0);
       // Cleaned by then (a transit or a part before ran over it)? Then not worth a part.
@@ -1248,6 +1291,7 @@ void ApartmentCleaner::CleanCells(const PlanTo& plan_to, const std::function<voi
       const bool reached = GoAndRunPart(cand, way, plan_to, 1.0, on_cycle, 0.0, true);
       ++done.steps_done;
       if (!reached) {
+        failed_cell_starts_.push_back(a0);
         done.deviation = PlanDeviation::kTransitFailed;
         break;
       }

@@ -130,10 +130,11 @@ CoveragePlan PlanCoverage(const CoveragePlanInput& in, const CoveragePlannerOpti
   const std::vector<float> to_occupied = occupancy::DistanceToMask(g, occupied);
   const std::vector<float> to_cleaned = occupancy::DistanceToMask(g, cleaned);
   const double keep = 0.5 * in.port_width - 0.5 * g.resolution;
-  std::vector<uint8_t> drivable(g.size(), 0), open(g.size(), 0);
+  std::vector<uint8_t> drivable(g.size(), 0), open(g.size(), 0), passable(g.size(), 0);
   for (size_t i = 0; i < g.size(); ++i) {
     drivable[i] = inside[i] && to_occupied[i] >= in.clearance;
     open[i] = drivable[i] && to_cleaned[i] >= keep;
+    passable[i] = inside[i] && to_occupied[i] >= std::min(in.clearance, in.way_clearance);
   }
 
   const RoomMap rooms = SegmentRooms(grid, options.rooms);
@@ -197,7 +198,9 @@ CoveragePlan PlanCoverage(const CoveragePlanInput& in, const CoveragePlannerOpti
   std::vector<BoustrophedonCell> cells;
   cells.reserve(plan.cells.size());
   for (const PlannedCell& c : plan.cells) cells.push_back(c.cell);
-  GridWays ways(g, drivable, in.port_width, 0.0);
+  // The ways between cells where the body passes (closer to obstacles than a lane keeps): a door
+  // or a gap beside a chair that a lane would not take is still a way.
+  GridWays ways(g, passable, in.port_width, 0.0);
   const auto entry_cost = [&](size_t c, int m) { return adjoins[c * 4 + size_t(m)] ? 0.0 : options.unadjoined_cost; };
   const CellTour tour = PlanCellTour(ways, cells, in.start, in.end, {}, entry_cost);
   plan.tour_length_m = tour.length_m;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -461,6 +462,61 @@ TEST(RunCleaning, ThePartsLanesAreTheCleanersLaneDistanceApart) {
     const double x0 = lane_x[lane - 1].first / lane_x[lane - 1].second, x1 = lane_x[lane].first / lane_x[lane].second;
     EXPECT_NEAR(std::abs(x1 - x0), 0.27, 0.01) << "lanes " << lane - 1 << " and " << lane;
   }
+}
+
+// The planned coverage (cleaner.cell_tour) meets what its map did not have: a box 3 cm high in
+// the middle of the room, below the range beams (5 cm) and not below the body (10 cm). The lanes
+// planned through it bump into it; the rest of the tour is planned again round the contacts, and
+// the floor round the box is still cleaned.
+TEST(RunCleaning, APlannedLaneBlockedByAnUnseenObstacleIsReplannedAround) {
+  world::FloorPlan plan = world::MakeRectangleRoom(4.0, 3.0, 2.5, 0.02);
+  world::AddBox(plan, "low box", {1.8, 1.2}, {2.3, 1.7}, 0.03);
+  CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+  c.cleaner.cleaner.edge_pass_first = true;
+  c.cleaner.cleaner.edge_nodes = true;
+  c.cleaner.cleaner.cell_tour = true;
+  c.cleaner.cleaner.first_part_lanes = 2;
+  c.cleaner.cleaner.parts_after_cells = false;
+  c.cleaner.cleaner.max_explorations = 0;
+  const CleaningRunResult r = RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  ASSERT_TRUE(r.first_plan.has_value());
+  ASSERT_GE(r.plans.size(), 2u);
+  int deviations = 0;
+  for (const planner::PlanRecord& p : r.plans) deviations += p.deviation != planner::PlanDeviation::kNone;
+  std::printf("planned: %zu plans, %d after a discrepancy, coverage %.3f, repeated %.3f, collisions %d\n", r.plans.size(),
+              deviations, r.truth.coverage, r.truth.repeated, r.collisions);
+  EXPECT_GE(deviations, 1);
+  EXPECT_EQ(r.plans.back().deviation, planner::PlanDeviation::kNone);  // the last plan was driven to its end
+  EXPECT_GT(r.truth.coverage, 0.93);
+  EXPECT_TRUE(r.returned_home);
+}
+
+// The planned coverage in two empty rooms joined by an 80 cm door: the plan covers both rooms,
+// every cell on its tour once, and the run sweeps at least as much as the adjoining parts with a
+// shorter path.
+TEST(RunCleaning, ThePlannedTourCoversTwoRoomsWithAShorterPathThanAdjoiningParts) {
+  const world::FloorPlan plan = TwoRooms();
+  auto run = [&plan](bool planned) {
+    CleaningRunConfig c = PerfectOdometryAtTheLeftWall();
+    c.cleaner.cleaner.edge_pass_first = planned;
+    c.cleaner.cleaner.edge_nodes = planned;
+    c.cleaner.cleaner.cell_tour = planned;
+    c.cleaner.cleaner.first_part_lanes = planned ? 2 : 0;
+    c.cleaner.cleaner.parts_after_cells = !planned;
+    return RunCleaning(plan, c, 1, NoiseModelHomingFactory(sim::NoiseModelHomingOptions{}), nullptr);
+  };
+  const CleaningRunResult planned = run(true), adjoining = run(false);
+  std::printf("planned: coverage %.3f path %.1f m; adjoining: %.3f %.1f m\n", planned.truth.coverage,
+              planned.path_length_m, adjoining.truth.coverage, adjoining.path_length_m);
+  ASSERT_TRUE(planned.first_plan.has_value());
+  std::set<size_t> seen;
+  for (const planner::PlannedStep& st : planned.first_plan->tour) EXPECT_TRUE(seen.insert(st.cell).second);
+  std::set<int> rooms;
+  for (const planner::PlannedStep& st : planned.first_plan->tour) rooms.insert(planned.first_plan->cells[st.cell].room);
+  EXPECT_GE(rooms.size(), 2u);
+  EXPECT_GT(planned.truth.coverage, adjoining.truth.coverage - 0.01);
+  EXPECT_LT(planned.path_length_m, adjoining.path_length_m);
+  EXPECT_TRUE(planned.returned_home);
 }
 
 }  // namespace

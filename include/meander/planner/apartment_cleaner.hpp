@@ -333,10 +333,15 @@ struct ApartmentCleanerOptions {
   // plan and the floor disagreed (a transit that did not get there, a lane cut short, a lane
   // switch blocked).
   int cell_replans = 30;
-  double cell_min_lane = 0.1;  // [m] with cell_tour: extra lanes shorter than this are left out
+  double cell_min_lane = 0.1;
+  // With cell_tour: a lane centre keeps robot radius + candidates.lane_margin + this many belief
+  // cells from every occupied cell (the cell's own extent: an occupied cell may be hit anywhere in it).
+  double cell_clearance_cells = 1.4142;  // [m] with cell_tour: extra lanes shorter than this are left out
   // Lanes of part 0 from the dock (0: part_lanes). A plan of the whole floor (cell_tour) wants
   // the dock's room in its cells rather than in part 0's lanes, which end where their rules say.
   int first_part_lanes = 0;
+  // After the cell tour, the usual candidates for what it left (false: the sweeps only).
+  bool parts_after_cells = true;
   // On the edge pass (and the island passes), a straight wall beside the body, while the estimate
   // heads within edge_axes_tolerance of the dock wall's direction or a right angle to it, corrects
   // the estimate as a line in exactly that direction (planner/axis_wall_tracker.hpp, §3.4's wall
@@ -365,6 +370,10 @@ struct ApartmentCleanerOptions {
   // 91.8 / 93.8 / 90.3 %). On the public plans (noise model, filter, seed 1) the pass first with
   // it repeats more than the defaults on seven of ten. Off.
   bool edge_loop_closure = false;
+  // The wall loops (edge pass, island passes) store a map node every part.node_distance of their
+  // trail (view, range readings, the filter's cloud), one lane per loop: the previous lane of the
+  // planned cells beside the walls (§10.1), so that their first lanes home against something.
+  bool edge_nodes = false;
   double edge_axes_tolerance = 0.2;  // [rad]
   // [m^2] with the edge pass and parts_after_edge_pass, the parts before the pass are only those
   // worth this much (0: objective.min_gain, one round as before); the small ones come after it,
@@ -557,8 +566,11 @@ struct ApartmentCleanerOptions {
     v("cell_tour", cell_tour, "with edge_pass_first: then the belief's uncleaned floor as boustrophedon cells, one part each, in a planned order (off)");
     v("cell_edge_strip", cell_edge_strip, 0.0, 2.0, "with cell_tour: a strip this wide beside a cell's lanes gets a lane [m] (0.1)");
     v("cell_cleaned_lookahead", cell_cleaned_lookahead, 0.0, 5.0, "with cell_tour: how far a cell's lanes look ahead for cleaned floor [m] (0.1; 0: part.cleaned_lookahead)");
+    v("edge_nodes", edge_nodes, "the wall loops store map nodes along their trail, one lane per loop (off; configs/cell_tour.yaml: on)");
     v("cell_replans", cell_replans, 0, 10000, "with cell_tour: how often the rest of the tour is planned again after a discrepancy (30)");
+    v("cell_clearance_cells", cell_clearance_cells, 0.0, 10.0, "with cell_tour: lane centres keep radius + lane_margin + this many belief cells from obstacles (1.41)");
     v("cell_min_lane", cell_min_lane, 0.0, 10.0, "with cell_tour: extra lanes shorter than this are left out [m] (0.1)");
+    v("parts_after_cells", parts_after_cells, "after the cell tour, the usual candidates for what it left (on; false: the sweeps only)");
     v("first_part_lanes", first_part_lanes, 0, 100000, "lanes of part 0 from the dock (0: part_lanes)");
     v("parts_after_edge_pass", parts_after_edge_pass, "after the edge pass, parts again on the floor it has scanned (rooms the parts never entered) before the sweeps (on)");
     v("free_floor_fallback", free_floor_fallback, "first lanes anywhere on known-free uncleaned floor when no border candidate is worth a part (on)");
@@ -708,6 +720,9 @@ struct DecisionRecord {
   int plans_failed = 0;
   bool chosen = false;
 };
+
+// The part id of the map nodes the wall loops store (ApartmentCleanerOptions::edge_nodes).
+inline constexpr int kWallTrailPart = 1000000;
 
 class ApartmentCleaner {
  public:
@@ -947,6 +962,9 @@ class ApartmentCleaner {
   EdgePassRecord edge_pass_;
   std::optional<CoveragePlan> first_plan_;
   std::vector<PlanRecord> plan_records_;
+  std::vector<Eigen::Vector2d> failed_cell_starts_;
+  int wall_loops_ = 0;                                   // lane ids of the wall loops' nodes (edge_nodes)
+  std::vector<std::pair<int, size_t>> pass_nodes_;       // (node id, estimated_path_ index) stored by the current pass  // first-lane starts of planned cells the transit did not reach
   std::vector<RetraceSpan> retrace_spans_;  // stretches of estimated_path_ driven as retraces
   SweepRecord sweeps_;  // the final sweeps (both runs of SweepUp after an edge pass add up)
   std::vector<Eigen::Vector2d> edge_trail_;  // the first edge pass's estimated path, every 0.1 m

@@ -48,6 +48,7 @@ struct CoveragePlanInput {
   Eigen::Vector2d end = Eigen::Vector2d::Zero();       // the dock
   double fallback_direction = 0.0;  // [rad] lanes of rooms without a dominant wall direction
   double clearance = 0.2;           // [m] a lane centre keeps this from every occupied cell
+  double way_clearance = 0.2;       // [m] the ways between cells keep this (at most `clearance`)
   double lane_distance = 0.3;       // [m]
   double port_width = 0.3;          // [m]
   double edge_strip = 0.1;          // [m] BoustrophedonOptions::edge_strip
