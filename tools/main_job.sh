@@ -10,7 +10,7 @@ cmake --build build -j "$(nproc)" --target meander
 plan=${1:-floorplans/family_apartment.yaml}
 out=${2:-runs/$(basename "${plan%.*}")}
 shift $(( $# > 2 ? 2 : $# ))
-./build/meander show "$plan" --out "$out/plan.png"
+./build/meander show "$plan" --out "$out/floorplan.png"
 # Frames of an earlier run would mix with this one's.
 rm -rf "$out/frames"
 ./build/meander clean "$plan" --out "$out" --homing minwarp --frames "$out/frames" --frame-interval 120 "$@"
