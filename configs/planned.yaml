@@ -2,7 +2,8 @@
 # (the pass stores map nodes along the walls), then the belief's uncleaned floor is planned as
 # rooms, cells with lanes along each room's own walls, and one tour (planner/coverage_planner),
 # driven cell by cell as planned parts and planned again where the floor disagrees; what is left
-# goes to the usual candidates and sweeps. Measured in docs/RESULTS.md.
+# goes to the usual candidates and sweeps. The same settings as `meander clean --planner planned`.
+# Measured in docs/RESULTS.md ("Planned coverage").
 #   meander clean floorplans/family_apartment.yaml --config configs/planned.yaml --out runs/f
 cleaner:
   edge_pass_first: true
@@ -12,5 +13,6 @@ cleaner:
   edge_k_odo: 0.0005
   edge_nodes: true
   cell_tour: true
-  first_part_lanes: 2
+  first_part_lanes: 6
+  cell_clearance_cells: 1.0
   max_explorations: 0

@@ -14,7 +14,8 @@ inline const std::vector<std::string>& PlannedPreset() {
   static const std::vector<std::string> preset = {
       "cleaner.edge_pass_first=true",   "cleaner.edge_loop_closure=true", "cleaner.edge_wall_axes=true",
       "cleaner.edge_axes_tolerance=0.6", "cleaner.edge_k_odo=0.0005",      "cleaner.edge_nodes=true",
-      "cleaner.cell_tour=true",         "cleaner.first_part_lanes=2",     "cleaner.max_explorations=0",
+      "cleaner.cell_tour=true",         "cleaner.first_part_lanes=6",     "cleaner.max_explorations=0",
+      "cleaner.cell_clearance_cells=1.0",
   };
   return preset;
 }
