@@ -24,8 +24,15 @@ for v in "${variants[@]}"; do
   done
 done
 mkdir -p "$OUT"
-printf '%s\n' "${jobs[@]}" | xargs -P"$(nproc)" -L1 bash -c \
-  'name=$0 plan=$1 seed=$2; shift 3; "'"$BIN"'" clean "'"$ROOT"'/floorplans/$plan.yaml" --out "'"$OUT"'/$name-$plan-$seed" --seed "$seed" "$@" > "'"$OUT"'/$name-$plan-$seed.log" 2>&1 || echo "golden.sh: $name $plan $seed failed" >&2'
+run_one() {
+  local name=$1 plan=$2 seed=$3
+  shift 3
+  "$BIN" clean "$ROOT/floorplans/$plan.yaml" --out "$OUT/$name-$plan-$seed" --seed "$seed" "$@" \
+    > "$OUT/$name-$plan-$seed.log" 2>&1 || echo "golden.sh: $name $plan $seed failed (see $OUT/$name-$plan-$seed.log)" >&2
+}
+export -f run_one
+export BIN ROOT OUT
+printf '%s\n' "${jobs[@]}" | xargs -d '\n' -P"$(nproc)" -I{} bash -c 'run_one {}'
 result=$(mktemp)
 for j in "${jobs[@]}"; do
   read -r name plan seed _ <<< "$j"

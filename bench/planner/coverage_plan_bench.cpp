@@ -106,4 +106,3 @@ BENCHMARK(BM_Replan)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace meander::planner
 
-BENCHMARK_MAIN();
