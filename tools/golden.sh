@@ -10,12 +10,13 @@ mode=${1:-check}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 file=${2:-$ROOT/tools/golden.txt}
 BIN=${MEANDER:-$ROOT/build/meander}
+[ -x "$BIN" ] && BIN=$(cd "$(dirname "$BIN")" && pwd)/$(basename "$BIN")
 OUT=${OUT:-/tmp/meander-golden}
 [ -x "$BIN" ] || { echo "golden.sh: no meander binary at $BIN (build first, or set MEANDER)" >&2; exit 2; }
 case "$mode" in write|check) ;; *) sed -n 2,8p "$0" >&2; exit 2 ;; esac
 variants=("defaults:")
 for c in "$ROOT"/configs/*.yaml; do
-  grep -q '^cleaner:' "$c" && variants+=("$(basename "${c%.yaml}"):--config $c")
+  grep -q '^cleaner:' "$c" && variants+=("$(basename "${c%.yaml}"):--config configs/$(basename "$c")")
 done
 jobs=()
 for v in "${variants[@]}"; do
@@ -27,8 +28,8 @@ mkdir -p "$OUT"
 run_one() {
   local name=$1 plan=$2 seed=$3
   shift 3
-  "$BIN" clean "$ROOT/floorplans/$plan.yaml" --out "$OUT/$name-$plan-$seed" --seed "$seed" "$@" \
-    > "$OUT/$name-$plan-$seed.log" 2>&1 || echo "golden.sh: $name $plan $seed failed (see $OUT/$name-$plan-$seed.log)" >&2
+  (cd "$ROOT" && "$BIN" clean "floorplans/$plan.yaml" --out "$OUT/$name-$plan-$seed" --seed "$seed" "$@" \
+    > "$OUT/$name-$plan-$seed.log" 2>&1) || echo "golden.sh: $name $plan $seed failed (see $OUT/$name-$plan-$seed.log)" >&2
 }
 export -f run_one
 export BIN ROOT OUT

@@ -319,16 +319,13 @@ struct ApartmentCleanerOptions {
   // (it needs loop closure). Off.
   bool edge_pass_first = false;
   // With edge_pass_first: right after the pass, the floor still to clean inside the walls the
-  // pass drew (known free or unseen, not seen occupied) is split into boustrophedon cells
-  // (planner/boustrophedon_cells, lanes along the dock's wall), toured in the order of
-  // planner/mode_tour on straight-line distances, each cell one part entered at its corner; the
-  // usual candidates then take what is left. The layout of `meander ideal`, on the robot's own
-  // map. Off.
+  // pass drew (known free or unseen, not seen occupied) is planned as rooms, cells (lanes along
+  // each room's own walls) and one tour (planner/coverage_planner), each cell one part driving its
+  // planned lanes, the rest planned again after a discrepancy; the usual candidates then take what
+  // is left (parts_after_cells). The layout of `meander ideal`, on the robot's own map. Off
+  // (`meander clean --planner planned` sets it; docs/RESULTS.md "Planned coverage").
   bool cell_tour = false;
   double cell_edge_strip = 0.1;  // [m] with cell_tour: a strip this wide beside a cell's lanes gets a lane
-  // [m] with cell_tour: a cell's lanes look this far ahead for cleaned floor (the pass's band),
-  // not part.cleaned_lookahead's 0.3: they run up to the band instead of stopping short of it.
-  double cell_cleaned_lookahead = 0.1;
   // With cell_tour: how often the rest of the tour may be planned again on the belief after the
   // plan and the floor disagreed (a transit that did not get there, a lane cut short, a lane
   // switch blocked).
@@ -565,7 +562,6 @@ struct ApartmentCleanerOptions {
     v("edge_pass_first", edge_pass_first, "the edge pass right after part 0, before the other parts (off: after them)");
     v("cell_tour", cell_tour, "with edge_pass_first: then the belief's uncleaned floor as boustrophedon cells, one part each, in a planned order (off)");
     v("cell_edge_strip", cell_edge_strip, 0.0, 2.0, "with cell_tour: a strip this wide beside a cell's lanes gets a lane [m] (0.1)");
-    v("cell_cleaned_lookahead", cell_cleaned_lookahead, 0.0, 5.0, "with cell_tour: how far a cell's lanes look ahead for cleaned floor [m] (0.1; 0: part.cleaned_lookahead)");
     v("edge_nodes", edge_nodes, "the wall loops store map nodes along their trail, one lane per loop (off; configs/cell_tour.yaml: on)");
     v("cell_replans", cell_replans, 0, 10000, "with cell_tour: how often the rest of the tour is planned again after a discrepancy (30)");
     v("cell_clearance_cells", cell_clearance_cells, 0.0, 10.0, "with cell_tour: lane centres keep radius + lane_margin + this many belief cells from obstacles (1.41)");
