@@ -1186,6 +1186,7 @@ void ApartmentCleaner::CleanCells(const PlanTo& plan_to, const std::function<voi
     for (int i = 0; i < map_.size(); ++i) input.nodes.push_back(map_.node(i).estimate.position());
     input.start = filter_.Estimate().position();
     input.end = dock_.position();
+    if (edge_pass_.end == "loop_closed") input.wall_trail = edge_trail_;
     input.fallback_direction = dock_.theta;
     input.clearance = config_.robot.radius() + config_.candidates.lane_margin + config_.cleaner.cell_clearance_cells * grid.geometry.resolution;
     input.way_clearance = config_.robot.radius() + 0.5 * grid.geometry.resolution;

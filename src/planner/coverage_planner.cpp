@@ -17,17 +17,40 @@ namespace {
 using occupancy::CellState;
 using occupancy::GridGeometry;
 
-// Inside the walls: what a fill from the start through cells no beam saw occupied reaches. If
-// it leaks out to the grid's edge (a wall the robot did not see whole), the known-free floor only.
-std::vector<uint8_t> InsideWalls(const occupancy::OccupancyGrid2D& grid, const Eigen::Vector2d& start) {
+// Inside the walls: what a fill from the start reaches through centres the body fits (at least
+// `body` from every cell a beam saw occupied), and the floor within `body` of those. A gap in a
+// wall narrower than the body (a beam that missed a stretch of wall, a corner seen from one
+// side) does not let the fill out; a way the body could take does. If the fill leaks out to the
+// grid's edge anyway (a wall the robot did not see whole), the known-free floor only.
+std::vector<uint8_t> InsideWalls(const occupancy::OccupancyGrid2D& grid, const std::vector<float>& to_occupied,
+                                 const Eigen::Vector2d& start, double body) {
   const GridGeometry& g = grid.geometry;
-  std::vector<uint8_t> inside(g.size(), 0);
+  std::vector<uint8_t> reach(g.size(), 0), inside(g.size(), 0);
   int c0 = 0, r0 = 0;
   g.CellOf(start.x(), start.y(), &c0, &r0);
   if (!g.Contains(c0, r0)) return inside;
+  auto fits = [&](size_t i) { return grid.cells[i] != CellState::kOccupied && to_occupied[i] >= body; };
+  // The start may be closer to a wall than the body's radius by the estimate: begin at the
+  // nearest cell that fits, within a body's radius.
+  size_t first = g.Index(c0, r0);
+  if (!fits(first)) {
+    const int k = int(std::ceil(body / g.resolution));
+    double best = 1e18;
+    for (int dr = -k; dr <= k; ++dr)
+      for (int dc = -k; dc <= k; ++dc) {
+        if (!g.Contains(c0 + dc, r0 + dr)) continue;
+        const size_t j = g.Index(c0 + dc, r0 + dr);
+        const double d2 = double(dc * dc + dr * dr);
+        if (fits(j) && d2 < best) {
+          best = d2;
+          first = j;
+        }
+      }
+    if (!fits(first)) return inside;
+  }
   bool leaked = false;
-  std::vector<size_t> stack = {g.Index(c0, r0)};
-  inside[stack.back()] = 1;
+  std::vector<size_t> stack = {first};
+  reach[first] = 1;
   while (!stack.empty()) {
     const size_t i = stack.back();
     stack.pop_back();
@@ -38,14 +61,43 @@ std::vector<uint8_t> InsideWalls(const occupancy::OccupancyGrid2D& grid, const E
       const int nc = c + d[0], nr = r + d[1];
       if (!g.Contains(nc, nr)) continue;
       const size_t j = g.Index(nc, nr);
-      if (inside[j] || grid.cells[j] == CellState::kOccupied) continue;
-      inside[j] = 1;
+      if (reach[j] || !fits(j)) continue;
+      reach[j] = 1;
       stack.push_back(j);
     }
   }
-  if (leaked)
+  if (leaked) {
     for (size_t i = 0; i < g.size(); ++i) inside[i] = grid.cells[i] == CellState::kFree;
+    return inside;
+  }
+  const std::vector<float> to_reach = occupancy::DistanceToMask(g, reach);
+  for (size_t i = 0; i < g.size(); ++i)
+    inside[i] = grid.cells[i] != CellState::kOccupied && to_reach[i] <= body + 0.5 * g.resolution;
   return inside;
+}
+
+// The cells whose centres lie inside a closed polygon (even-odd rule), row by row.
+std::vector<uint8_t> InsidePolygon(const GridGeometry& g, const std::vector<Eigen::Vector2d>& poly) {
+  std::vector<uint8_t> in(g.size(), 0);
+  if (poly.size() < 3) return in;
+  std::vector<double> xs;
+  for (int r = 0; r < g.height; ++r) {
+    const double y = g.origin_y + (r + 0.5) * g.resolution;
+    xs.clear();
+    for (size_t k = 0; k < poly.size(); ++k) {
+      const Eigen::Vector2d& a = poly[k];
+      const Eigen::Vector2d& b = poly[(k + 1) % poly.size()];
+      if ((a.y() <= y) == (b.y() <= y)) continue;
+      xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+    }
+    std::sort(xs.begin(), xs.end());
+    for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+      const int c0 = std::max(0, int(std::ceil((xs[k] - g.origin_x) / g.resolution - 0.5)));
+      const int c1 = std::min(g.width - 1, int(std::floor((xs[k + 1] - g.origin_x) / g.resolution - 0.5)));
+      for (int c = c0; c <= c1; ++c) in[g.Index(c, r)] = 1;
+    }
+  }
+  return in;
 }
 
 // Rooms for every inside cell: known-free cells keep their room, the rest (unknown floor inside
@@ -118,8 +170,6 @@ CoveragePlan PlanCoverage(const CoveragePlanInput& in, const CoveragePlannerOpti
   const GridGeometry& g = grid.geometry;
   CoveragePlan plan;
   plan.geometry = g;
-  const std::vector<uint8_t> inside = InsideWalls(grid, in.start);
-
   // Centres where the body clears every seen obstacle, and of those the ones where the port
   // sweeps nothing cleaned (half a port from it: the lanes meet cleaned floor edge to edge).
   std::vector<uint8_t> occupied(g.size(), 0), cleaned(g.size(), 0);
@@ -128,6 +178,14 @@ CoveragePlan PlanCoverage(const CoveragePlanInput& in, const CoveragePlannerOpti
     cleaned[i] = in.cleaned->PassesAt(g.CellCenter(i)) > 0;
   }
   const std::vector<float> to_occupied = occupancy::DistanceToMask(g, occupied);
+  std::vector<uint8_t> inside = InsideWalls(grid, to_occupied, in.start, std::min(in.clearance, in.way_clearance));
+  if (in.wall_trail.size() >= 3) {
+    // The floor inside the loop the edge pass drove along the walls is inside them, seen or not
+    // (a belief whose walls have gaps let the fill out: the middle of a large room, beyond the
+    // range sensors' reach from the walls, would be left out).
+    const std::vector<uint8_t> loop = InsidePolygon(g, in.wall_trail);
+    for (size_t i = 0; i < g.size(); ++i) inside[i] = inside[i] || (loop[i] && grid.cells[i] != CellState::kOccupied);
+  }
   const std::vector<float> to_cleaned = occupancy::DistanceToMask(g, cleaned);
   const double keep = 0.5 * in.port_width - 0.5 * g.resolution;
   std::vector<uint8_t> drivable(g.size(), 0), open(g.size(), 0), passable(g.size(), 0);

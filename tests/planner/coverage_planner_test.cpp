@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <optional>
 #include <set>
 
 #include "meander/core/angles.hpp"
@@ -22,12 +21,13 @@ using testing::SetRect;
 // straight switches between them) into a port coverage.
 occupancy::PortCoverage DriveCells(const CoveragePlan& plan, double port) {
   occupancy::PortCoverage cov(plan.geometry, port);
-  std::optional<double> last_heading;
+  double last_heading = 0.0;
+  bool turning = false;  // a lane or switch before this stretch: turn on the spot first
   auto stretch = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
-    if (last_heading) {
-      const double turn = AngleDiff(heading, *last_heading);
-      for (int k = 0; k <= 20; ++k) cov.AddPose(Pose2(a.x(), a.y(), *last_heading + turn * k / 20.0));
+    if (turning) {
+      const double turn = AngleDiff(heading, last_heading);
+      for (int k = 0; k <= 20; ++k) cov.AddPose(Pose2(a.x(), a.y(), last_heading + turn * k / 20.0));
     }
     const int n = std::max(1, int(std::ceil((b - a).norm() / 0.01)));
     for (int i = 0; i <= n; ++i) {
@@ -35,11 +35,12 @@ occupancy::PortCoverage DriveCells(const CoveragePlan& plan, double port) {
       cov.AddPose(Pose2(p.x(), p.y(), heading));
     }
     last_heading = heading;
+    turning = true;
   };
   for (const PlannedStep& st : plan.tour) {
     const auto lanes = StepLanes(plan, st);
     cov.Break();
-    last_heading.reset();
+    turning = false;
     for (size_t i = 0; i < lanes.size(); ++i) {
       stretch(lanes[i].first, lanes[i].second);
       if (i + 1 < lanes.size()) stretch(lanes[i].second, lanes[i + 1].first);

@@ -44,6 +44,9 @@ struct CoveragePlanInput {
   const occupancy::OccupancyGrid2D* belief = nullptr;  // the occupancy map's 2-D view
   const occupancy::PortCoverage* cleaned = nullptr;    // what the robot believes it cleaned
   std::vector<Eigen::Vector2d> nodes;                  // map node position estimates
+  // The edge pass's trail along the walls when it closed its loop (may be empty): the floor inside
+  // it is inside the walls even where the belief's walls have gaps.
+  std::vector<Eigen::Vector2d> wall_trail;
   Eigen::Vector2d start = Eigen::Vector2d::Zero();     // the robot's estimate
   Eigen::Vector2d end = Eigen::Vector2d::Zero();       // the dock
   double fallback_direction = 0.0;  // [rad] lanes of rooms without a dominant wall direction
