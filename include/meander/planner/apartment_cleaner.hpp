@@ -562,7 +562,7 @@ struct ApartmentCleanerOptions {
     v("edge_pass_first", edge_pass_first, "the edge pass right after part 0, before the other parts (off: after them)");
     v("cell_tour", cell_tour, "with edge_pass_first: then the belief's uncleaned floor as boustrophedon cells, one part each, in a planned order (off)");
     v("cell_edge_strip", cell_edge_strip, 0.0, 2.0, "with cell_tour: a strip this wide beside a cell's lanes gets a lane [m] (0.1)");
-    v("edge_nodes", edge_nodes, "the wall loops store map nodes along their trail, one lane per loop (off; configs/cell_tour.yaml: on)");
+    v("edge_nodes", edge_nodes, "the wall loops store map nodes along their trail, one lane per loop (off; --planner planned: on)");
     v("cell_replans", cell_replans, 0, 10000, "with cell_tour: how often the rest of the tour is planned again after a discrepancy (30)");
     v("cell_clearance_cells", cell_clearance_cells, 0.0, 10.0, "with cell_tour: lane centres keep radius + lane_margin + this many belief cells from obstacles (1.41)");
     v("cell_min_lane", cell_min_lane, 0.0, 10.0, "with cell_tour: extra lanes shorter than this are left out [m] (0.1)");
