@@ -221,16 +221,44 @@ CoveragePlan PlanCoverage(const CoveragePlanInput& in, const CoveragePlannerOpti
     for (PlannedRoom& room : plan.rooms) room.direction = in.fallback_direction;
     add_cells(DecomposeBoustrophedon(g, open, in.fallback_direction, bo), -1);
   } else {
-    std::vector<uint8_t> mask(g.size(), 0), outside(g.size(), 1);
+    // The walls' direction from the faces of occupied cells only (a room's border with the next
+    // room, a door line or a cut of the segmentation, is no wall): the whole belief's, and each
+    // room's from the occupied cells round it, within its bounding box. A room within
+    // axis_snap of the whole belief's direction takes the belief's (most rooms of a flat share it,
+    // and a small room's few faces give a noisier direction).
+    std::vector<uint8_t> occupied_mask(g.size(), 0);
+    for (size_t i = 0; i < g.size(); ++i) occupied_mask[i] = grid.cells[i] == CellState::kOccupied;
+    const std::optional<double> global_axis = occupancy::DominantWallDirection(g, occupied_mask);
+    std::vector<uint8_t> mask(g.size(), 0);
     for (size_t r = 0; r < plan.rooms.size(); ++r) {
       PlannedRoom& room = plan.rooms[r];
       if (room.open_m2 <= 0.0) continue;
+      int c_lo = g.width, c_hi = -1, r_lo = g.height, r_hi = -1;
       for (size_t i = 0; i < g.size(); ++i) {
         const bool here = plan.room_label[i] == int(r);
         mask[i] = here && open[i];
-        outside[i] = !(here && grid.cells[i] == CellState::kFree);
+        if (!here) continue;
+        const int c = int(i % size_t(g.width)), row = int(i / size_t(g.width));
+        c_lo = std::min(c_lo, c), c_hi = std::max(c_hi, c), r_lo = std::min(r_lo, row), r_hi = std::max(r_hi, row);
       }
-      const std::optional<double> axis = occupancy::DominantWallDirection(g, outside);
+      const int pad = 3;
+      c_lo = std::max(0, c_lo - pad), r_lo = std::max(0, r_lo - pad);
+      c_hi = std::min(g.width - 1, c_hi + pad), r_hi = std::min(g.height - 1, r_hi + pad);
+      GridGeometry box = g;
+      box.origin_x = g.origin_x + c_lo * g.resolution;
+      box.origin_y = g.origin_y + r_lo * g.resolution;
+      box.width = c_hi - c_lo + 1;
+      box.height = r_hi - r_lo + 1;
+      std::vector<uint8_t> box_blocked(box.size(), 0);
+      for (int row = 0; row < box.height; ++row)
+        for (int c = 0; c < box.width; ++c) box_blocked[box.Index(c, row)] = occupied_mask[g.Index(c_lo + c, r_lo + row)];
+      std::optional<double> axis = occupancy::DominantWallDirection(box, box_blocked);
+      if (axis && global_axis) {
+        double d = std::fmod(std::abs(*axis - *global_axis), 0.5 * kPi);
+        d = std::min(d, 0.5 * kPi - d);
+        if (d < options.axis_snap) axis = global_axis;
+      }
+      if (!axis) axis = global_axis;
       room.own_walls = axis.has_value();
       const double a = axis.value_or(in.fallback_direction);
       std::vector<BoustrophedonCell> along = DecomposeBoustrophedon(g, mask, a, bo);

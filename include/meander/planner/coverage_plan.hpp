@@ -18,7 +18,7 @@ namespace meander::planner {
 
 struct PlannedRoom {
   double direction = 0.0;   // [rad] the lanes' direction (its walls', or the other of the two axes)
-  bool own_walls = false;   // false: no dominant wall direction of its own (the fallback was taken)
+  bool own_walls = false;   // a wall direction was found (its own, or the whole belief's near it); false: the fallback
   double area_m2 = 0.0;     // known-free floor of the room
   double open_m2 = 0.0;     // of that, centres the plan may sweep (not cleaned yet, the body fits)
 };

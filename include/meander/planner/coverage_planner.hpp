@@ -27,6 +27,8 @@ struct CoveragePlannerOptions {
   // [m] the cost of one lane more when choosing between a room's two directions (its turns and
   // the lane ends it sweeps twice).
   double lane_cost = 0.6;
+  // [rad] a room whose own wall direction is within this of the whole belief's takes the belief's.
+  double axis_snap = 0.09;
   RoomSegmentationOptions rooms;  // the `rooms` section (set by the cleaner)
 
   template <class V>
@@ -36,6 +38,7 @@ struct CoveragePlannerOptions {
     v("border_tolerance", border_tolerance, 0.0, 1.0, "a node this far beyond a lane distance still borders a first lane [m] (0.1)");
     v("room_directions", room_directions, "lanes along each room's own walls (false: one direction for all)");
     v("lane_cost", lane_cost, 0.0, 100.0, "cost of one lane more when choosing a room's direction [m] (0.6)");
+    v("axis_snap", axis_snap, 0.0, 0.785, "a room's wall direction this close to the whole belief's takes the belief's [rad] (0.09)");
   }
 };
 
