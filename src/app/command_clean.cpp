@@ -38,6 +38,11 @@ struct CleanFlags {
 };
 
 // The robot's whole-map place searches: when, what set them off, what they found.
+nlohmann::json NodeErrorJson(const eval::MapNodeErrorSummary& e) {
+  return {{"nodes", e.nodes},         {"mean_m", e.mean_m},       {"p95_m", e.p95_m},
+          {"max_m", e.max_m},         {"far_share", e.far_share}, {"heading_p95_rad", e.heading_p95_rad}};
+}
+
 nlohmann::json RelocalizationJson(const std::vector<planner::RelocalizationRecord>& records) {
   nlohmann::json out = nlohmann::json::array();
   for (const planner::RelocalizationRecord& r : records) {
@@ -314,6 +319,7 @@ void RegisterCleanCommand(CLI::App& app) {
           {"heading_lost_share", loc.heading_lost_share},
           {"heading_lost_threshold_rad", eval::kLostHeadingError},
           {"first_heading_lost_time_s", loc.first_heading_lost_time_s}}},
+        {"map_node_error", {{"all", NodeErrorJson(r.node_error)}, {"wall_trail", NodeErrorJson(r.wall_node_error)}}},
         {"wheel_scale", r.wheel_scale},
         {"homing_gated", r.homing_gated},
         {"homing_outlier", r.homing_outlier},

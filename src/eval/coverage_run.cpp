@@ -157,8 +157,11 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.homing_audit = audit.records();
   r.nodes = map.size();
   nlohmann::json nodes = nlohmann::json::array();
+  std::vector<std::pair<Pose2, Pose2>> node_poses, wall_node_poses;
   for (const topomap::MapNode& n : map.nodes()) {
     const Pose2 t = robot.captures().Get(n.view.capture_id).true_pose;
+    node_poses.push_back({n.estimate, t});
+    if (n.part_id == planner::kWallTrailPart) wall_node_poses.push_back({n.estimate, t});
     nodes.push_back({{"id", n.id},
                      {"part", n.part_id},
                      {"lane", n.lane_id},
@@ -167,6 +170,8 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
                      {"truth", {t.x, t.y, t.theta}},
                      {"stamp", n.stamp}});
   }
+  r.node_error = SummarizeMapNodeErrors(node_poses);
+  r.wall_node_error = SummarizeMapNodeErrors(wall_node_poses);
   nlohmann::json parts = nlohmann::json::array();
   for (const auto& p : r.parts)
     parts.push_back({{"id", p.part_id},

@@ -16,6 +16,7 @@
 #include "meander/eval/coverage_drawing.hpp"
 #include "meander/eval/homing_audit.hpp"
 #include "meander/eval/localization_trace.hpp"
+#include "meander/eval/map_node_error.hpp"
 #include "meander/eval/motion_breakdown.hpp"
 #include "meander/eval/part_experiment.hpp"
 #include "meander/eval/repeat_causes.hpp"
@@ -84,6 +85,9 @@ struct CleaningRunResult {
   int turns = 0;                            // turns on the spot (true path, heading change > 45° without moving)
   double turn_angle_rad = 0.0;              // total |heading change| of the true path
   int nodes = 0;
+  // The map nodes' final estimates against their views' true poses: all, and those of the wall
+  // loops (planner::kWallTrailPart: the edge pass's nodes).
+  MapNodeErrorSummary node_error, wall_node_error;
   std::string topomap_json;                 // nodes with estimate, truth, part, lane
 };
 
