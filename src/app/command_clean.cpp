@@ -38,6 +38,14 @@ struct CleanFlags {
 };
 
 // The robot's whole-map place searches: when, what set them off, what they found.
+nlohmann::json StagesJson(const std::vector<planner::StageRecord>& stages) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const planner::StageRecord& s : stages)
+    out.push_back({{"stage", planner::ToString(s.stage)}, {"outcome", planner::ToString(s.outcome)}, {"start_s", s.start_s},
+                   {"end_s", s.end_s}, {"path_m", s.path_m}, {"parts", s.parts}, {"cleaned_m2", s.cleaned_m2}});
+  return out;
+}
+
 nlohmann::json NodeErrorJson(const eval::MapNodeErrorSummary& e) {
   return {{"nodes", e.nodes},         {"mean_m", e.mean_m},       {"p95_m", e.p95_m},
           {"max_m", e.max_m},         {"far_share", e.far_share}, {"heading_p95_rad", e.heading_p95_rad}};
@@ -353,6 +361,7 @@ void RegisterCleanCommand(CLI::App& app) {
         {"edge_loop_best_share", r.edge_pass.loop_closure.best_share},
         {"edge_loop_correction_m", r.edge_pass.loop_closure.correction_m},
         {"edge_loop_correction_rad", r.edge_pass.loop_closure.correction_rad},
+        {"stages", StagesJson(r.stages)},
         {"sweeps",
          {{"count", r.sweeps.sweeps},
           {"fruitless", r.sweeps.fruitless},
@@ -415,6 +424,18 @@ void RegisterCleanCommand(CLI::App& app) {
         << " m (transit " << Fixed(100 * transit_share, 1) << " %), " << r.turns << " turns, "
         << Fixed(r.sim_time_s / 60.0, 1) << " min simulated in " << Fixed(r.wall_time_s, 1) << " s\n";
     sum << "path ratio " << Fixed(path_ratio, 2) << " (path / (cleanable floor / lane distance): 1 sweeps every cell once)\n";
+    sum << "stages (simulated min, estimated path m, floor cleaned m^2 by the robot's account):";
+    for (size_t k = 0; k < r.stages.size(); ++k) {
+      const planner::StageRecord& st = r.stages[k];
+      sum << (k ? "; " : " ") << planner::ToString(st.stage);
+      if (st.outcome == planner::StageOutcome::kSkipped) {
+        sum << " skipped";
+        continue;
+      }
+      sum << " " << Fixed((st.end_s - st.start_s) / 60.0, 1) << ", " << Fixed(st.path_m, 1) << ", " << Fixed(st.cleaned_m2, 2);
+      if (st.outcome == planner::StageOutcome::kOutOfTime) sum << " (out of time)";
+    }
+    sum << "\n";
     if (r.first_plan) {
       int done = 0, skipped = 0;
       for (const planner::PlanRecord& p : r.plans) {

@@ -147,6 +147,7 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   r.relocalizations = cleaner.relocalization_records();
   r.first_plan = cleaner.first_plan();
   r.plans = cleaner.plan_records();
+  r.stages = cleaner.stages();
   r.dock_error_m = robot.true_pose().DistanceTo(config.dock);
   r.final_position_error_m = filter.Estimate().DistanceTo(robot.true_pose());
   r.final_heading_error_rad = AngleDiff(filter.Estimate().theta, robot.true_pose().theta);

@@ -888,16 +888,6 @@ void ApartmentCleaner::BackOff(const std::function<void(const CleanerStatus&)>& 
 
 void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_cycle) {
   Cycle(on_cycle);
-  // Part 0 from the dock along its wall (§4.1, §3.4).
-  meander::PartSpec first;
-  first.part_id = 0;
-  first.lane_angle = dock_.theta;
-  first.guide = meander::FirstLaneGuide::kWall;
-  first.partial_last_lane = true;
-  first.wall_clearance = config_.cleaner.wall_clearance;
-  first.wall_lost_distance = config_.cleaner.wall_lost_distance;
-  RunPart(first, on_cycle, PartRecord{}, config_.cleaner.first_part_lanes);
-
   const TransitPlanner transit(config_.transit);
   TransitPlannerOptions tight = config_.transit;
   tight.margin = std::min(tight.margin, config_.cleaner.tight_margin);
@@ -936,44 +926,92 @@ void ApartmentCleaner::Run(const std::function<void(const CleanerStatus&)>& on_c
     for (size_t i = first; i < parts_.size(); ++i) edge_pass_.parts_after_gain_m2 += parts_[i].belief_gain_m2;
   };
   const bool pass_first = config_.cleaner.edge_pass && config_.cleaner.edge_pass_first;
-  if (pass_first) edge_passes();
-  const size_t parts_before_round = parts_.size();
-  if (pass_first && config_.cleaner.cell_tour && !OutOfTime()) CleanCells(plan_to, on_cycle);
-  if (!(pass_first && config_.cleaner.cell_tour && !config_.cleaner.parts_after_cells))
-    CleanParts(transit, tight_transit, plan_to, on_cycle,
-               split_rounds && !pass_first ? config_.cleaner.first_round_min_gain : config_.objective.min_gain,
-               pass_first ? config_.cleaner.edge_defer_band : first_band);
-  if (pass_first) note_parts_after_pass(parts_before_round);  // every part but part 0
-
-  if (config_.cleaner.edge_pass && !pass_first) edge_passes();
-  if (config_.cleaner.edge_pass && !pass_first && config_.cleaner.parts_after_edge_pass && !OutOfTime()) {
-    // The edge pass has scanned the floor along every wall it followed, rooms and corners the
-    // parts never reached among them: parts again on what the belief knows now (measured:
-    // family apartment, min-warping, 10 seeds: coverage +0.0 ... +0.6 points, none lower). The
-    // exploration budget starts afresh; starts dropped for good stay dropped.
-    explored_.clear();
-    explorations_ = 0;
-    stuck_ = 0;
-    fresh_starts_ = 0;
-    const size_t parts_before = parts_.size();
-    CleanParts(transit, tight_transit, plan_to, on_cycle, config_.objective.min_gain, config_.cleaner.edge_defer_band);
-    note_parts_after_pass(parts_before);
+  const std::vector<MissionStage> mission = PlanMission(config_.cleaner);
+  // The parts counted as after the pass (pass first): those of the cell tour and the parts stage.
+  const MissionStage parts_counted_after =
+      std::find(mission.begin(), mission.end(), MissionStage::kParts) != mission.end() ? MissionStage::kParts
+                                                                                        : MissionStage::kCellTour;
+  size_t parts_before_round = parts_.size();
+  stage_records_.clear();
+  for (const MissionStage stage : mission) {
+    StageRecord record;
+    record.stage = stage;
+    record.start_s = robot_.Now();
+    const size_t path_begin = estimated_path_.size(), parts_begin = parts_.size();
+    const double cleaned_begin = cleaned_->CleanedArea();
+    bool ran = true;
+    switch (stage) {
+      case MissionStage::kDockPart: {
+        // Part 0 from the dock along its wall (§4.1, §3.4).
+        meander::PartSpec first;
+        first.part_id = 0;
+        first.lane_angle = dock_.theta;
+        first.guide = meander::FirstLaneGuide::kWall;
+        first.partial_last_lane = true;
+        first.wall_clearance = config_.cleaner.wall_clearance;
+        first.wall_lost_distance = config_.cleaner.wall_lost_distance;
+        RunPart(first, on_cycle, PartRecord{}, config_.cleaner.first_part_lanes);
+        parts_before_round = parts_.size();
+        break;
+      }
+      case MissionStage::kEdgePass:
+        edge_passes();
+        parts_before_round = parts_.size();
+        break;
+      case MissionStage::kCellTour:
+        ran = !OutOfTime();
+        if (ran) CleanCells(plan_to, on_cycle);
+        break;
+      case MissionStage::kParts:
+        CleanParts(transit, tight_transit, plan_to, on_cycle,
+                   split_rounds && !pass_first ? config_.cleaner.first_round_min_gain : config_.objective.min_gain,
+                   pass_first ? config_.cleaner.edge_defer_band : first_band);
+        break;
+      case MissionStage::kEdgePassAfterParts: edge_passes(); break;
+      case MissionStage::kPartsAfterEdgePass: {
+        ran = !OutOfTime();
+        if (!ran) break;
+        // The edge pass has scanned the floor along every wall it followed, rooms and corners the
+        // parts never reached among them: parts again on what the belief knows now (measured:
+        // family apartment, min-warping, 10 seeds: coverage +0.0 ... +0.6 points, none lower). The
+        // exploration budget starts afresh; starts dropped for good stay dropped.
+        explored_.clear();
+        explorations_ = 0;
+        stuck_ = 0;
+        fresh_starts_ = 0;
+        const size_t parts_before = parts_.size();
+        CleanParts(transit, tight_transit, plan_to, on_cycle, config_.objective.min_gain, config_.cleaner.edge_defer_band);
+        note_parts_after_pass(parts_before);
+        break;
+      }
+      case MissionStage::kSweeps: SweepUp(plan_to, on_cycle); break;
+      case MissionStage::kEdgePassRetry:
+        // The sweeps have taken the body elsewhere (a way to the dock that bumped into the same
+        // chair twenty times may open from there): the pass again, and the sweeps after it.
+        ran = edge_pass_.end == "no_way_to_dock" && !OutOfTime();
+        if (!ran) break;
+        EdgePass(plan_to, on_cycle);
+        island_passes();
+        if (config_.cleaner.sweeps && edge_pass_.end != "no_way_to_dock") SweepUp(plan_to, on_cycle);
+        break;
+      case MissionStage::kHome:
+        // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
+        SetMode(CleanerMode::kReturn);
+        // The way home may take longer than what is left of max_sim_time.
+        time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
+        return_end_ = DriveToDock(plan_to, on_cycle);
+        if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
+        break;
+    }
+    if (pass_first && stage == parts_counted_after) note_parts_after_pass(parts_before_round);  // every part but part 0
+    record.outcome = !ran ? StageOutcome::kSkipped : OutOfTime() ? StageOutcome::kOutOfTime : StageOutcome::kCompleted;
+    record.end_s = robot_.Now();
+    for (size_t i = path_begin + 1; i < estimated_path_.size(); ++i)
+      record.path_m += (estimated_path_[i].position() - estimated_path_[i - 1].position()).norm();
+    record.parts = int(parts_.size() - parts_begin);
+    record.cleaned_m2 = cleaned_->CleanedArea() - cleaned_begin;
+    stage_records_.push_back(record);
   }
-  if (config_.cleaner.sweeps) SweepUp(plan_to, on_cycle);
-  if (config_.cleaner.edge_pass && edge_pass_.end == "no_way_to_dock" && !OutOfTime()) {
-    // The sweeps have taken the body elsewhere (a way to the dock that bumped into the same
-    // chair twenty times may open from there): the pass again, and the sweeps after it.
-    EdgePass(plan_to, on_cycle);
-    island_passes();
-    if (config_.cleaner.sweeps && edge_pass_.end != "no_way_to_dock") SweepUp(plan_to, on_cycle);
-  }
-
-  // Home to the dock (§10.1: "the robot can then use the map to return to its starting point").
-  SetMode(CleanerMode::kReturn);
-  // The way home may take longer than what is left of max_sim_time.
-  time_limit_ = std::max(time_limit_, robot_.Now()) + config_.cleaner.return_time;
-  return_end_ = DriveToDock(plan_to, on_cycle);
-  if (config_.cleaner.dock_homing) HomeToDockView(on_cycle);
   SetMode(CleanerMode::kDone);
   Cycle(on_cycle);
 }

@@ -81,6 +81,7 @@ struct CleaningRunResult {
   std::vector<planner::RelocalizationRecord> relocalizations;  // robot side: whole-map place searches on the way
   std::optional<planner::CoveragePlan> first_plan;  // robot side: the cell tour's first coverage plan
   std::vector<planner::PlanRecord> plans;           // robot side: it and every replan
+  std::vector<planner::StageRecord> stages;         // robot side: the mission's stages in order
   int collisions = 0;
   int turns = 0;                            // turns on the spot (true path, heading change > 45° without moving)
   double turn_angle_rad = 0.0;              // total |heading change| of the true path

@@ -33,6 +33,7 @@
 #include "meander/planner/coverage_planner.hpp"
 #include "meander/planner/gain_trust.hpp"
 #include "meander/planner/leftover_sweep.hpp"
+#include "meander/planner/mission.hpp"
 #include "meander/planner/part_candidate_generator.hpp"
 #include "meander/planner/part_objective.hpp"
 #include "meander/planner/part_ranking.hpp"
@@ -758,6 +759,8 @@ class ApartmentCleaner {
   int transit_bumps() const { return transit_bumps_; }
   const EdgePassRecord& edge_pass() const { return edge_pass_; }
   const SweepRecord& sweeps() const { return sweeps_; }
+  // The run's stages in order, with what each took (planner/mission.hpp).
+  const std::vector<StageRecord>& stages() const { return stage_records_; }
   // Whole-map place searches run on the way (RelocalizationOptions), and how many moved the cloud.
   const std::vector<RelocalizationRecord>& relocalization_records() const { return relocalization_records_; }
   // The coverage plans of the cell tour (cleaner.cell_tour): the first as planned (plan.png), and
@@ -919,6 +922,7 @@ class ApartmentCleaner {
   int absorbed_nodes_ = 0;
   double transit_length_ = 0.0;
   std::string return_end_;  // the way home at the end (return_end())
+  std::vector<StageRecord> stage_records_;
   int transit_bumps_ = 0;
   std::shared_ptr<const localization::LikelihoodField> field_;  // of the occupancy map (map_correction)
   // Sight lines to landmarks (landmark_sight_lines) on the occupancy map's 2-D view, projected
