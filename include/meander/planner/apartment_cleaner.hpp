@@ -331,10 +331,10 @@ struct ApartmentCleanerOptions {
   // plan and the floor disagreed (a transit that did not get there, a lane cut short, a lane
   // switch blocked).
   int cell_replans = 30;
-  double cell_min_lane = 0.1;
+  double cell_min_lane = 0.1;  // [m] with cell_tour: extra lanes shorter than this are left out
   // With cell_tour: a lane centre keeps robot radius + candidates.lane_margin + this many belief
   // cells from every occupied cell (the cell's own extent: an occupied cell may be hit anywhere in it).
-  double cell_clearance_cells = 1.4142;  // [m] with cell_tour: extra lanes shorter than this are left out
+  double cell_clearance_cells = 1.4142;
   // Lanes of part 0 from the dock (0: part_lanes). A plan of the whole floor (cell_tour) wants
   // the dock's room in its cells rather than in part 0's lanes, which end where their rules say.
   int first_part_lanes = 0;
