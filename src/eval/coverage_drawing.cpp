@@ -10,6 +10,12 @@
 namespace meander::eval {
 namespace {
 
+// a moved toward b by t (0: a, 1: b), channel by channel.
+io::Rgb Blend(io::Rgb a, io::Rgb b, double t) {
+  auto m = [t](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
+  return io::Rgb{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
+}
+
 constexpr io::Rgb kMissed{255, 120, 0};  // warning orange
 // Cleaned: light to dark green by passes 1, 2, 3+.
 constexpr io::Rgb kCleaned[3] = {{190, 235, 190}, {110, 195, 120}, {40, 130, 60}};
@@ -92,16 +98,12 @@ io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGr
                       const CoverageDrawOptions& o) {
   PlanCanvas pc = DrawPlanBackground(plan, o);
   io::Canvas& canvas = pc.canvas;
-  auto blend = [](io::Rgb a, io::Rgb b, double t) {
-    auto m = [t](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
-    return io::Rgb{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
-  };
   ForEachPixelOver(canvas, pc.ppm, belief.geometry, [&](int c, int r, double x, double y) {
     const occupancy::CellState st = belief.AtPoint({x, y});
     if (st == occupancy::CellState::kFree) {
-      canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {120, 170, 255}, 0.45));
+      canvas.SetPixel(c, r, Blend(canvas.GetPixel(c, r), {120, 170, 255}, 0.45));
     } else if (st == occupancy::CellState::kOccupied) {
-      canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {150, 0, 0}, 0.8));
+      canvas.SetPixel(c, r, Blend(canvas.GetPixel(c, r), {150, 0, 0}, 0.8));
     }
   });
   for (const PathStretch& s : true_path) {
@@ -125,18 +127,14 @@ io::Canvas DrawDecision(const world::FloorPlan& plan, const planner::DecisionSna
                         const CoverageDrawOptions& o) {
   PlanCanvas pc = DrawPlanBackground(plan, o);
   io::Canvas& canvas = pc.canvas;
-  auto blend = [](io::Rgb a, io::Rgb b, double t) {
-    auto m = [t](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
-    return io::Rgb{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
-  };
   ForEachPixelOver(canvas, pc.ppm, d.belief->geometry, [&](int c, int r, double x, double y) {
     const occupancy::CellState st = d.belief->AtPoint({x, y});
     if (d.cleaned->PassesAt({x, y}) > 0) {
-      canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {60, 170, 60}, 0.45));
+      canvas.SetPixel(c, r, Blend(canvas.GetPixel(c, r), {60, 170, 60}, 0.45));
     } else if (st == occupancy::CellState::kFree) {
-      canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {120, 170, 255}, 0.45));
+      canvas.SetPixel(c, r, Blend(canvas.GetPixel(c, r), {120, 170, 255}, 0.45));
     }
-    if (st == occupancy::CellState::kOccupied) canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), {150, 0, 0}, 0.8));
+    if (st == occupancy::CellState::kOccupied) canvas.SetPixel(c, r, Blend(canvas.GetPixel(c, r), {150, 0, 0}, 0.8));
   });
   const int n = std::min<int>(candidates_shown, int(d.ranked->size()));
   for (int i = n - 1; i >= 0; --i) {
@@ -174,16 +172,12 @@ namespace meander::eval {
 io::Canvas DrawCoveragePlan(const world::FloorPlan& plan, const planner::CoveragePlan& cp, const CoverageDrawOptions& o) {
   PlanCanvas pc = DrawPlanBackground(plan, o);
   io::Canvas& canvas = pc.canvas;
-  auto blend = [](io::Rgb a, io::Rgb b, double t) {
-    auto m = [t](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
-    return io::Rgb{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
-  };
   ForEachPixelOver(canvas, pc.ppm, cp.geometry, [&](int c, int r, double x, double y) {
     int gc = 0, gr = 0;
     cp.geometry.CellOf(x, y, &gc, &gr);
     if (!cp.geometry.Contains(gc, gr)) return;
     const int room = cp.room_label[cp.geometry.Index(gc, gr)];
-    if (room >= 0) canvas.SetPixel(c, r, blend(canvas.GetPixel(c, r), PartColour(room * 7 + 3), 0.25));
+    if (room >= 0) canvas.SetPixel(c, r, Blend(canvas.GetPixel(c, r), PartColour(room * 7 + 3), 0.25));
   });
   const io::Rgb kTour{110, 110, 110}, kUnadjoined{220, 0, 0};
   Eigen::Vector2d last = Eigen::Vector2d::Zero();
@@ -192,7 +186,7 @@ io::Canvas DrawCoveragePlan(const world::FloorPlan& plan, const planner::Coverag
     const auto lanes = planner::StepLanes(cp, step);
     if (lanes.empty()) continue;
     if (k > 0) canvas.DashedLine(last, lanes.front().first, kTour, 1);
-    const io::Rgb colour = blend(PartColour(int(step.cell)), {0, 0, 0}, 0.25);
+    const io::Rgb colour = Blend(PartColour(int(step.cell)), {0, 0, 0}, 0.25);
     for (size_t i = 0; i < lanes.size(); ++i) {
       canvas.Line(lanes[i].first, lanes[i].second, i == 0 && !step.adjoins_map ? kUnadjoined : colour, 2);
       if (i + 1 < lanes.size()) canvas.Line(lanes[i].second, lanes[i + 1].first, colour, 1);

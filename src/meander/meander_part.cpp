@@ -207,7 +207,7 @@ bool MeanderPart::AheadCleaned(const Pose2& est) const {
   if (progress_.lane == 0 && line_.Along(est.position()) < spec_.first_lane_cleaned_skip) return false;
   const Eigen::Vector2d dir = line_.direction();
   const Eigen::Vector2d a = est.position() + 0.05 * dir;
-  const double lookahead = spec_.cleaned_lookahead > 0.0 ? spec_.cleaned_lookahead : options_.cleaned_lookahead;
+  const double lookahead = options_.cleaned_lookahead;
   return spec_.cleaned_share(a, a + lookahead * dir, options_.cleaned_strip) >= options_.cleaned_stop_share;
 }
 

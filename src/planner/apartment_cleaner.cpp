@@ -1327,7 +1327,7 @@ void ApartmentCleaner::CleanCells(const PlanTo& plan_to, const std::function<voi
         continue;
       }
       const size_t parts_before = parts_.size();
-      const bool reached = GoAndRunPart(cand, way, plan_to, 1.0, on_cycle, 0.0, true);
+      const bool reached = GoAndRunPart(cand, way, plan_to, 1.0, on_cycle, true);
       ++done.steps_done;
       if (!reached) {
         failed_cell_starts_.push_back(a0);
@@ -1353,7 +1353,7 @@ void ApartmentCleaner::CleanCells(const PlanTo& plan_to, const std::function<voi
 
 bool ApartmentCleaner::GoAndRunPart(const PartCandidate& cand, const TransitResult& plan, const PlanTo& plan_to,
                                     double gain_trust, const std::function<void(const CleanerStatus&)>& on_cycle,
-                                    double cleaned_lookahead, bool planned) {
+                                    bool planned) {
   SetTransit(TransitPurpose::kToPart);
   const size_t contacts_before = contacts_.size();
   bool arrived = Follow(plan.path, cand.start.theta, on_cycle);
@@ -1412,7 +1412,6 @@ bool ApartmentCleaner::GoAndRunPart(const PartCandidate& cand, const TransitResu
       skip += step;
     spec.first_lane_cleaned_skip = skip;
   }
-  spec.cleaned_lookahead = cleaned_lookahead;
   spec.flip_side_when_blocked = true;
   spec.partial_last_lane = true;
   spec.wall_clearance = config_.cleaner.wall_clearance;

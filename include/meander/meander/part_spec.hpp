@@ -60,10 +60,6 @@ struct PartSpec {
   // [m] lane 0 ignores cleaned floor for this far from its start: a first lane may begin on
   // cleaned, known-free floor (where a transit can end) and run on into floor not yet cleaned.
   double first_lane_cleaned_skip = 0.0;
-  // [m] > 0: how far ahead a lane looks for cleaned floor, instead of
-  // MeanderPartOptions::cleaned_lookahead (a part laid to meet cleaned floor edge to edge, as
-  // the cleaner's cell tour lays them, runs up to it).
-  double cleaned_lookahead = 0.0;
   // When the side of further lanes turns out blocked after the first lane, step to the other side
   // (a planned part's side is a guess on a belief map that may not have seen the obstacle).
   bool flip_side_when_blocked = false;

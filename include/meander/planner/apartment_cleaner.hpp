@@ -815,11 +815,9 @@ class ApartmentCleaner {
   void CleanCells(const PlanTo& plan_to, const std::function<void(const CleanerStatus&)>& on_cycle);
   // Drives the planned transit to a chosen candidate's start (re-planned round what it bumps
   // into) and runs the part there; false when the start was not reached (it is dropped).
-  // cleaned_lookahead > 0: the part's PartSpec::cleaned_lookahead. planned: the part drives the
-  // candidate's predicted lanes as planned (PartSpec::planned_lanes).
+  // planned: the part drives the candidate's predicted lanes as planned (PartSpec::planned_lanes).
   bool GoAndRunPart(const PartCandidate& cand, const TransitResult& plan, const PlanTo& plan_to, double gain_trust,
-                    const std::function<void(const CleanerStatus&)>& on_cycle, double cleaned_lookahead = 0.0,
-                    bool planned = false);
+                    const std::function<void(const CleanerStatus&)>& on_cycle, bool planned = false);
   // Sweeps up what the parts left, until nothing worth a sweep remains (or time runs out).
   // local: between parts, only sweeps starting within local_sweep_approach (at most local_sweeps).
   void SweepUp(const PlanTo& plan_to,
