@@ -236,6 +236,9 @@ void RegisterCleanCommand(CLI::App& app) {
     draw.title = plan.name + ": the robot's occupancy map and estimated path (belief coverage " +
                  Fixed(100 * r.belief.coverage, 1) + " %)";
     eval::DrawBelief(plan, r.belief_grid, r.estimated_path, r.true_path, draw).SavePng(dir + "belief.png");
+    draw.title = plan.name + ": robot's map, boundary found " + Fixed(100 * r.map_error.found_share, 1) + " %, far " +
+                 Fixed(100 * r.map_error.far_share, 1) + " %";
+    eval::DrawMapError(plan, r.belief_grid, r.map_error, draw).SavePng(dir + "map_error.png");
     eval::DrawMotionBreakdown(r.by_motion, r.transit_by_purpose_m, r.truth.cleanable_m2,
                               plan.name + ": path " + Fixed(r.path_length_m, 1) + " m, coverage " +
                                   Fixed(100 * r.truth.coverage, 1) + " %, repeated " + Fixed(100 * r.truth.repeated, 1) +
@@ -328,6 +331,13 @@ void RegisterCleanCommand(CLI::App& app) {
           {"heading_lost_threshold_rad", eval::kLostHeadingError},
           {"first_heading_lost_time_s", loc.first_heading_lost_time_s}}},
         {"map_node_error", {{"all", NodeErrorJson(r.node_error)}, {"wall_trail", NodeErrorJson(r.wall_node_error)}}},
+        {"map_error",
+         {{"true_boundary_cells", r.map_error.true_boundary_cells},
+          {"found_share", r.map_error.found_share},
+          {"belief_occupied_cells", r.map_error.belief_occupied_cells},
+          {"far_share", r.map_error.far_share},
+          {"mean_offset_m", r.map_error.mean_offset_m},
+          {"p95_offset_m", r.map_error.p95_offset_m}}},
         {"wheel_scale", r.wheel_scale},
         {"homing_gated", r.homing_gated},
         {"homing_outlier", r.homing_outlier},
@@ -504,6 +514,14 @@ void RegisterCleanCommand(CLI::App& app) {
     sum << (r.returned_home ? "returned to the dock by its own estimate"
                             : "did NOT manage to return to the dock (the way home ended: " + r.return_end + ")")
         << "; truly " << Fixed(r.dock_error_m, 3) << " m from it; " << r.collisions << " collisions\n";
+    {
+      const eval::MapErrorOptions mo;
+      sum << "the robot's map against the plan (map_error.png): " << Fixed(100 * r.map_error.found_share, 1)
+          << " % of the true obstacle boundary within " << Fixed(mo.found_distance, 2) << " m of a wall it drew; "
+          << Fixed(100 * r.map_error.far_share, 1) << " % of its walls more than " << Fixed(mo.far_distance, 2)
+          << " m from any obstacle (mean " << Fixed(r.map_error.mean_offset_m, 3) << " m, 95 % within "
+          << Fixed(r.map_error.p95_offset_m, 2) << " m)\n";
+    }
     sum << "final estimate: " << Fixed(r.final_position_error_m, 3) << " m and " << Fixed(r.final_heading_error_rad, 3)
         << " rad off the true pose\n";
     sum << "estimate during the run: mean " << Fixed(loc.mean_position_error_m, 3) << " m, max "

@@ -123,6 +123,37 @@ io::Canvas DrawBelief(const world::FloorPlan& plan, const occupancy::OccupancyGr
   return std::move(pc.canvas);
 }
 
+io::Canvas DrawMapError(const world::FloorPlan& plan, const occupancy::OccupancyGrid2D& belief,
+                        const MapErrorReport& report, const CoverageDrawOptions& o) {
+  PlanCanvas pc = DrawPlanBackground(plan, o);
+  io::Canvas& canvas = pc.canvas;
+  const occupancy::GridGeometry pg = ToOccupancyGeometry(plan.grid);
+  constexpr io::Rgb kFound{0, 170, 60}, kMissed{230, 30, 30}, kNear{30, 40, 160}, kFar{230, 0, 220};
+  if (report.belief.size() == belief.geometry.size())
+    ForEachPixelOver(canvas, pc.ppm, belief.geometry, [&](int c, int r, double x, double y) {
+      int bc = 0, br = 0;
+      belief.geometry.CellOf(x, y, &bc, &br);
+      if (!belief.geometry.Contains(bc, br)) return;
+      const uint8_t b = report.belief[belief.geometry.Index(bc, br)];
+      if (b == 1) canvas.SetPixel(c, r, Blend(canvas.GetPixel(c, r), kNear, 0.45));
+      if (b == 2) canvas.SetPixel(c, r, Blend(canvas.GetPixel(c, r), kFar, 0.9));
+    });
+  // The boundary on top, each cell at least 4 cm wide so that a one-cell line shows.
+  if (report.boundary.size() == pg.size()) {
+    const double half = 0.5 * std::max(pg.resolution, 0.04);
+    for (size_t i = 0; i < pg.size(); ++i) {
+      if (!report.boundary[i]) continue;
+      const Eigen::Vector2d p = pg.CellCenter(i);
+      canvas.FillRect(p - Eigen::Vector2d(half, half), p + Eigen::Vector2d(half, half),
+                      report.boundary[i] == 1 ? kFound : kMissed);
+    }
+  }
+  canvas.TextPx(8, 36, "boundary found green, missed red; robot's walls near blue, far magenta",
+                {20, 20, 20}, 0.4, 1);
+  if (!o.title.empty()) canvas.TextPx(8, 18, o.title, {20, 20, 20}, 0.5, 1);
+  return std::move(pc.canvas);
+}
+
 io::Canvas DrawDecision(const world::FloorPlan& plan, const planner::DecisionSnapshot& d, int candidates_shown,
                         const CoverageDrawOptions& o) {
   PlanCanvas pc = DrawPlanBackground(plan, o);

@@ -173,6 +173,9 @@ CleaningRunResult RunCleaning(const world::FloorPlan& plan, const CleaningRunCon
   }
   r.node_error = SummarizeMapNodeErrors(node_poses);
   r.wall_node_error = SummarizeMapNodeErrors(wall_node_poses);
+  MapErrorOptions map_error;
+  map_error.body_height = config.cleaner.robot.height;
+  r.map_error = EvaluateMapError(plan, r.floor, r.belief_grid, map_error);
   nlohmann::json parts = nlohmann::json::array();
   for (const auto& p : r.parts)
     parts.push_back({{"id", p.part_id},

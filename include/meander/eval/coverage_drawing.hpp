@@ -9,6 +9,7 @@
 
 #include "meander/core/pose2.hpp"
 #include "meander/eval/coverage.hpp"
+#include "meander/eval/map_error.hpp"
 #include "meander/io/canvas.hpp"
 #include "meander/occupancy/port_coverage.hpp"
 #include "meander/planner/apartment_cleaner.hpp"
@@ -57,6 +58,12 @@ io::Canvas DrawDecision(const world::FloorPlan& plan, const planner::DecisionSna
 // (numbered in tour order), first lanes no map node borders in red.
 io::Canvas DrawCoveragePlan(const world::FloorPlan& plan, const planner::CoveragePlan& coverage_plan,
                             const CoverageDrawOptions& options = {});
+
+// The robot's occupancy map against the plan (eval/map_error): true obstacle boundary found
+// (green) and missed (red), the robot's occupied cells near a true obstacle (dark blue) and far
+// from every one (magenta: walls drawn where there are none, doubled walls).
+io::Canvas DrawMapError(const world::FloorPlan& plan, const occupancy::OccupancyGrid2D& belief,
+                        const MapErrorReport& report, const CoverageDrawOptions& options = {});
 
 // Distinct colour of part k (cycled).
 io::Rgb PartColour(int part);

@@ -16,6 +16,7 @@
 #include "meander/eval/coverage_drawing.hpp"
 #include "meander/eval/homing_audit.hpp"
 #include "meander/eval/localization_trace.hpp"
+#include "meander/eval/map_error.hpp"
 #include "meander/eval/map_node_error.hpp"
 #include "meander/eval/motion_breakdown.hpp"
 #include "meander/eval/part_experiment.hpp"
@@ -89,6 +90,7 @@ struct CleaningRunResult {
   // The map nodes' final estimates against their views' true poses: all, and those of the wall
   // loops (planner::kWallTrailPart: the edge pass's nodes).
   MapNodeErrorSummary node_error, wall_node_error;
+  MapErrorReport map_error;                 // the robot's occupancy map against the plan (eval/map_error)
   std::string topomap_json;                 // nodes with estimate, truth, part, lane
 };
 
