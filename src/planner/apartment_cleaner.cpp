@@ -1570,7 +1570,9 @@ void ApartmentCleaner::SweepUp(
     // No station near the estimate (a bump left the body against something): back the way it
     // came, three times; then the sweep elsewhere by a transit (before, sweeping ended here:
     // family apartment, min-warping, seed 9, an edge pass wedged among chair legs left no sweeps).
-    const bool none_near = sp.ok() ? !sp.from_near_station : std::isinf(sp.approach_m);
+    // No plan at all is no reason to back out: the plan's start may lie anywhere, so nothing is left
+    // (before, every run ended its sweeps with 3 m of retraces).
+    const bool none_near = sp.ok() && !sp.from_near_station;
     if (none_near && unstuck < 3) {
       const RetracePath back = Retrace(0.5 * (unstuck + 1));
       ++unstuck;
